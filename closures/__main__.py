@@ -1,0 +1,7 @@
+"""``python -m closures``: see :mod:`closures.cli`."""
+
+import sys
+
+from closures.cli import main
+
+sys.exit(main())

@@ -1,0 +1,33 @@
+"""Command line of :mod:`micro`: ``python -m micro {hydro,dilute,bd,sweep} ...``.
+
+Each sub-command lives in its own subpackage's ``cli`` module and is imported only when
+chosen, so ``python -m micro hydro ...`` does not compile the Brownian-dynamics kernels.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+SUBCOMMANDS = {
+    "hydro": ("micro.hydro.cli", "two-sphere hydrodynamic functions"),
+    "dilute": ("micro.dilute.cli", "O(phi^2) pair Smoluchowski theory"),
+    "bd": ("micro.bd.cli", "Brownian dynamics of hard spheres"),
+    "sweep": ("micro.sweep_cli", "parameter sweeps -> closure tables"),
+}
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Dispatch ``python -m micro SUBCOMMAND ARGS...``; returns the exit status."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if not argv or argv[0] in ("-h", "--help"):
+        lines = [f"  {name:8s} {help_}" for name, (_, help_) in SUBCOMMANDS.items()]
+        print("usage: python -m micro {" + ",".join(SUBCOMMANDS) + "} ...\n\n" + "\n".join(lines))
+        return 0 if argv else 2
+    name, rest = argv[0], argv[1:]
+    if name not in SUBCOMMANDS:
+        print(f"micro: unknown sub-command {name!r}; choose one of {', '.join(SUBCOMMANDS)}",
+              file=sys.stderr)
+        return 2
+    module = importlib.import_module(SUBCOMMANDS[name][0])
+    return int(module.main(rest) or 0)
