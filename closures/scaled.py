@@ -1,0 +1,276 @@
+"""The thesis's scaled closures for the bulk viscosity of concentrated suspensions.
+
+The dilute pair theory (thesis ch. 2) gives O(φ²) coefficients as functions of the Péclet
+number Pe = (1/3)⟨e⟩b²/(2D) (negative in compression). Chapters 5–6 extend them to all φ by
+scaling: the number of interacting pairs with φ²g₀(2; φ), the strength of hydrodynamic
+interactions with the short-time self-diffusivity D₀ˢ(φ), and the microstructural relaxation
+time with a characteristic diffusivity D̂(φ), which also rescales the Péclet number,
+P̂e = Pe/D̂(φ).
+
+Without hydrodynamic interactions (HI) the dilute coefficient is analytic for every Pe ≤ 0:
+κᴾ = −3 f(2) η φ² with the contact value f(2) of eq. 2.29. With HI this module offers the
+linear-response limit and the Pe → −∞ limit, with the thesis's numbers as named constants,
+and the full dilute curve when the shipped table ``closures/data/dilute_kappa.h5`` produced
+by :mod:`micro.dilute` is present.
+
+All viscosities are per solvent viscosity η.
+"""
+
+from __future__ import annotations
+
+import functools
+import logging
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike
+from scipy.special import erfcx
+
+from closures.models import (
+    PHI_RCP,
+    FloatArray,
+    _as_phi,
+    contact_value,
+    long_time_self_diffusivity_nohi,
+    osmotic_pressure,
+    short_time_self_diffusivity,
+)
+
+log = logging.getLogger(__name__)
+
+# --- constants the thesis obtained from computations (micro.dilute recomputes them) ----------
+
+#: No HI, linear response: f(2) = −4 (f = −8/r, eq. 2.28 with v′ = 0) so κᴾ/ηφ_b² = 12.
+KAPPA_P_DILUTE_LINEAR_NOHI = 12.0
+#: No HI, Pe → −∞: f(2) → −4/3 (large-|Pe| form below eq. 2.29) so κᴾ/ηφ_b² = 4.
+KAPPA_P_DILUTE_HIGH_PE_NOHI = 4.0
+#: Full HI, linear response Brownian coefficient κᴮ/ηφ_b² (thesis eq. 5.32, from ch. 2;
+#: ch. 3 quotes 5.247 for the same quantity).
+KAPPA_B_DILUTE_LINEAR_HI = 5.348
+#: Full HI, linear response direct hydrodynamic coefficient κᴱ/ηφ_b² (thesis eq. 5.44, §2.4).
+KAPPA_E_DILUTE_LINEAR_HI = 1.57
+#: Full HI, Pe → −∞: total dilute coefficient (κᴮ → 0, κᴾ → 0 as b̂ → 1), so this is κᴱ(−∞)
+#: per ηφ_b² (thesis §2.4, Fig. 2.7).
+KAPPA_E_DILUTE_HIGH_PE_HI = 5.03
+#: Volume fractions above which the compression scalings switch to D∞ˢ (eqs. 6.10, 6.17).
+PHI_SCALING_SWITCH_NOHI = 0.30
+PHI_SCALING_SWITCH_HI = 0.35
+
+#: Asymptotic-series switch for eq. 2.29: x = √(−2Pe) above this uses the large-x expansion.
+_X_ASYMPTOTIC = 8.0
+
+DILUTE_TABLE_PATH = Path(__file__).parent / "data" / "dilute_kappa.h5"
+
+
+def _as_pe(pe: ArrayLike, name: str = "pe") -> FloatArray:
+    arr = np.asarray(pe, dtype=np.float64)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite")
+    return arr
+
+
+def contact_perturbation_nohi(pe: ArrayLike, expansion: str = "linear-response") -> FloatArray:
+    """Contact value f(2) of the no-HI steady microstructure, g = 1 + Pe f (thesis eq. 2.29).
+
+    With x = √(−2Pe) and erfc(x) = erfcx(x)e^{−x²}, eq. 2.29 at r = 2 reduces to
+
+        f(2) = −h / (1/4 + Pe h),   h = 1 − √π x erfcx(x),
+
+    which is free of overflow. For x > 8 both h and 1/4 + Pe h are evaluated from the
+    asymptotic series √π x erfcx(x) ~ Σ_k (−1)^k (2k−1)!!/(2x²)^k, avoiding the cancellation
+    of the direct form (relative error < 1e-12 everywhere, checked against 50-digit
+    arithmetic in the tests). Limits: f(2) = −4 at Pe = 0
+    (linear response, f = −8/r) and f(2) → −4/3 as Pe → −∞.
+
+    Parameters
+    ----------
+    pe : array_like
+        Pe = (1/3)⟨e⟩b²/(2D), negative in compression.
+    expansion : {"linear-response", "error"}
+        Expansion (Pe > 0) has no steady microstructure (thesis §2.3.1). "linear-response"
+        returns the Pe → 0 value −4 there (the small-rate limit); "error" raises.
+    """
+    p = _as_pe(pe)
+    if np.any(p > 0.0):
+        if expansion == "error":
+            raise ValueError(f"pe={p[p > 0].ravel()[0]:g} > 0: expansion has no steady "
+                             "microstructure; allowed range pe <= 0")
+        if expansion != "linear-response":
+            raise ValueError(f"expansion={expansion!r}; choose 'linear-response' or 'error'")
+    pc = np.minimum(p, 0.0)
+    x = np.sqrt(-2.0 * pc)
+    direct = x <= _X_ASYMPTOTIC
+    xd = np.where(direct, x, 0.0)
+    h_d = 1.0 - np.sqrt(np.pi) * xd * erfcx(xd)
+    den_d = 0.25 + np.where(direct, pc, 0.0) * h_d
+    # asymptotic branch: y = 1/(2x²); h = Σ_{k≥1} (−1)^{k+1}(2k−1)!! y^k,
+    # 1/4 + Pe h = (1/4) Σ_{k≥2} (−1)^k (2k−1)!! y^{k−1}
+    xa = np.where(direct, _X_ASYMPTOTIC * 2.0, x)
+    y = 1.0 / (2.0 * xa**2)
+    h_a = np.zeros_like(y)
+    den_a = np.zeros_like(y)
+    dfact = 1.0
+    for k in range(1, 16):
+        dfact *= 2 * k - 1  # (2k−1)!!
+        h_a += (-1) ** (k + 1) * dfact * y**k
+        if k >= 2:
+            den_a += 0.25 * (-1) ** k * dfact * y ** (k - 1)
+    h = np.where(direct, h_d, h_a)
+    den = np.where(direct, den_d, den_a)
+    return -h / den
+
+
+def dilute_kappa_p_nohi(pe: ArrayLike, expansion: str = "linear-response") -> FloatArray:
+    """Dilute no-HI collisional bulk viscosity κᴾ/(ηφ_b²) = −3 f(2; Pe) (thesis §2.4, Fig. 2.9).
+
+    12 at Pe → 0, decreasing monotonically to 4 as Pe → −∞ (compression thinning).
+    """
+    return -3.0 * contact_perturbation_nohi(pe, expansion)
+
+
+def diffusivity_scale_nohi(phi: ArrayLike, phi_rcp: float = PHI_RCP) -> FloatArray:
+    """Characteristic diffusivity D̂_NH(φ) of the compression scaling (thesis eq. 6.10).
+
+    1 for φ ≤ 0.3, D∞ˢ(φ)/D∞ˢ(0.3) above, with D∞ˢ = 1/(1 + 2φg₀) (Brady 1994). (The
+    equilibrium Green–Kubo scaling of eq. 5.26 also needs the thesis's unpublished fit
+    τ_fit(φ) below φ = 0.35; the compression form 6.10 is the one for the closure.)
+    """
+    p = _as_phi(phi, phi_rcp)
+    ref = long_time_self_diffusivity_nohi(PHI_SCALING_SWITCH_NOHI, phi_rcp)
+    return np.where(p <= PHI_SCALING_SWITCH_NOHI, 1.0,
+                    long_time_self_diffusivity_nohi(p, phi_rcp) / ref)
+
+
+def diffusivity_scale_hi(phi: ArrayLike, phi_rcp: float = PHI_RCP) -> FloatArray:
+    """Characteristic diffusivity D̂_H(φ) with HI (thesis eq. 6.17): 1 for φ ≤ 0.35, then
+    D∞ˢ(φ)/D∞ˢ(0.35), with the thesis's choice D∞ˢ = 1/(1 + 2φg₀)."""
+    p = _as_phi(phi, phi_rcp)
+    ref = long_time_self_diffusivity_nohi(PHI_SCALING_SWITCH_HI, phi_rcp)
+    return np.where(p <= PHI_SCALING_SWITCH_HI, 1.0,
+                    long_time_self_diffusivity_nohi(p, phi_rcp) / ref)
+
+
+def kappa_p_scaled_nohi(phi: ArrayLike, pe: ArrayLike, phi_rcp: float = PHI_RCP,
+                        expansion: str = "linear-response") -> FloatArray:
+    """Collisional bulk viscosity of hard spheres without HI for all φ, κᴾ/η (eqs. 6.10–6.11).
+
+    ``κᴾ/η = φ² g₀(2; φ)/D̂_NH(φ) · κ̂ᴾ(P̂e)``, P̂e = Pe/D̂_NH, with the dilute curve
+    κ̂ᴾ = −3 f(2) of eq. 2.29. Dilute limits κᴾ/ηφ² → 12 (Pe → 0) and → 4 (Pe → −∞).
+    """
+    p = _as_phi(phi, phi_rcp)
+    d_hat = diffusivity_scale_nohi(p, phi_rcp)
+    pe_hat = _as_pe(pe) / d_hat
+    return p**2 * contact_value(p, phi_rcp=phi_rcp) / d_hat * dilute_kappa_p_nohi(pe_hat,
+                                                                                   expansion)
+
+
+# --- with hydrodynamic interactions ----------------------------------------------------------
+
+@functools.lru_cache(maxsize=4)
+def _dilute_curve(path: str, quantity: str):
+    """Load the full-HI dilute curve (smallest b̂ in the table) as a 1-D function of Pe."""
+    from closures.table import ClosureTable
+
+    table = ClosureTable.read(path)
+    if quantity not in table.values:
+        raise ValueError(f"dilute table {path} has no quantity {quantity!r}; it has "
+                         f"{sorted(table.values)}")
+    first = next(iter(table.axes))
+    if first == "bhat":
+        bhat = float(table.axes["bhat"][0])
+        return table, bhat
+    raise ValueError(f"dilute table {path} must have a 'bhat' first axis; has {first!r}")
+
+
+def dilute_coefficient_hi(quantity: str, pe: ArrayLike, pe_dependence: str = "table",
+                          table_path: str | Path | None = None) -> FloatArray:
+    """Dilute full-HI coefficient per ηφ_b² as a function of Pe.
+
+    Parameters
+    ----------
+    quantity : {"kappa_B", "kappa_E"}
+        Brownian or direct-hydrodynamic coefficient.
+    pe : array_like
+        Pe_b (≤ 0 for compression; Pe > 0 gets the linear-response value).
+    pe_dependence : {"table", "linear-response", "high-pe"}
+        "linear-response": the Pe → 0 constant (5.348 or 1.57); "high-pe": the Pe → −∞ limit
+        (κᴮ → 0 since the Brownian stress saturates, κᴱ → 5.03); "table": the dilute curve of
+        the shipped :mod:`micro.dilute` table at its smallest b̂ (closest to full HI), with the
+        linear-response value below its smallest |Pe| and for Pe > 0.
+    """
+    p = _as_pe(pe)
+    linear = {"kappa_B": KAPPA_B_DILUTE_LINEAR_HI, "kappa_E": KAPPA_E_DILUTE_LINEAR_HI}
+    high = {"kappa_B": 0.0, "kappa_E": KAPPA_E_DILUTE_HIGH_PE_HI}
+    if quantity not in linear:
+        raise ValueError(f"quantity={quantity!r}; choose 'kappa_B' or 'kappa_E'")
+    if pe_dependence == "linear-response":
+        return np.full_like(p, linear[quantity])
+    if pe_dependence == "high-pe":
+        return np.full_like(p, high[quantity])
+    if pe_dependence != "table":
+        raise ValueError(f"pe_dependence={pe_dependence!r}; choose 'table', "
+                         "'linear-response' or 'high-pe'")
+    path = Path(table_path) if table_path is not None else DILUTE_TABLE_PATH
+    if not path.exists():
+        raise ValueError(f"pe_dependence='table' needs the dilute table {path}, which is "
+                         "missing; generate it with scripts/make_dilute_table.py or use "
+                         "pe_dependence='linear-response'")
+    table, bhat = _dilute_curve(str(path), quantity)
+    pe_axis = table.axes["pe"]
+    pc = np.minimum(p, 0.0)
+    # tabulated compression rates: inside [pe_min, pe_max]; closer to 0 -> linear response
+    near_zero = pc > pe_axis.max()
+    inside = ~near_zero
+    out = np.empty_like(pc)
+    if np.any(near_zero):
+        # the table's own value at its smallest |Pe| is the linear-response limit to 1e-5
+        out[near_zero] = table.evaluate(quantity, bhat=bhat, pe=pe_axis.max())
+    if np.any(inside):
+        out[inside] = table.evaluate(quantity, bhat=np.full(inside.sum(), bhat), pe=pc[inside])
+    return out
+
+
+def kappa_b_scaled_hi(phi: ArrayLike, pe: ArrayLike, pe_dependence: str = "table",
+                      phi_rcp: float = PHI_RCP, table_path: str | Path | None = None
+                      ) -> FloatArray:
+    """Brownian bulk viscosity with HI for all φ, κᴮ/η (thesis eqs. 5.32, 6.16–6.17).
+
+    ``κᴮ/η = φ² g₀/(D₀ˢ D̂_H) · κ̂ᴮ(P̂e)``, P̂e = Pe/D̂_H, κ̂ᴮ the dilute full-HI coefficient
+    (:func:`dilute_coefficient_hi`); κ̂ᴮ(0) = 5.348 reproduces eq. 5.32.
+    """
+    p = _as_phi(phi, phi_rcp)
+    d_hat = diffusivity_scale_hi(p, phi_rcp)
+    pe_hat = _as_pe(pe) / d_hat
+    coeff = dilute_coefficient_hi("kappa_B", pe_hat, pe_dependence, table_path)
+    return (p**2 * contact_value(p, phi_rcp=phi_rcp)
+            / (short_time_self_diffusivity(p, phi_rcp) * d_hat) * coeff)
+
+
+def kappa_h_scaled_hi(phi: ArrayLike, pe: ArrayLike, pe_dependence: str = "table",
+                      phi_rcp: float = PHI_RCP, table_path: str | Path | None = None
+                      ) -> FloatArray:
+    """Direct hydrodynamic bulk viscosity κᴴ/η for all φ (thesis eq. 5.44 and §6.5).
+
+    At equilibrium κᴴ₀ = 1.57 φ² Π̄₀(φ) (eq. 5.44: the dilute coefficient rescaled with the
+    osmotic pressure). In compression the thesis collapses the increase as
+    (κᴴ − κᴴ₀) D̂_H/(κᴴ₀ g₀) = dilute (κ̂ᴱ(P̂e) − κ̂ᴱ(0))/κ̂ᴱ(0) (Figs. 6.18–6.19), so
+
+        κᴴ = κᴴ₀ [1 + (g₀/D̂_H)(κ̂ᴱ(P̂e)/κ̂ᴱ(0) − 1)].
+
+    Dilute limits: 1.57φ² (Pe → 0) and 5.03φ² (Pe → −∞).
+    """
+    p = _as_phi(phi, phi_rcp)
+    d_hat = diffusivity_scale_hi(p, phi_rcp)
+    pe_hat = _as_pe(pe) / d_hat
+    kappa_h0 = KAPPA_E_DILUTE_LINEAR_HI * p**2 * osmotic_pressure(p, phi_rcp=phi_rcp)
+    coeff = dilute_coefficient_hi("kappa_E", pe_hat, pe_dependence, table_path)
+    ratio = coeff / dilute_coefficient_hi("kappa_E", np.zeros(1), pe_dependence, table_path)
+    return kappa_h0 * (1.0 + contact_value(p, phi_rcp=phi_rcp) / d_hat * (ratio - 1.0))
+
+
+def kappa_total_scaled_hi(phi: ArrayLike, pe: ArrayLike, pe_dependence: str = "table",
+                          phi_rcp: float = PHI_RCP, table_path: str | Path | None = None
+                          ) -> FloatArray:
+    """Interparticle bulk viscosity with HI, κᴮ + κᴴ (per η; excludes the (4/3)φ term)."""
+    return (kappa_b_scaled_hi(phi, pe, pe_dependence, phi_rcp, table_path)
+            + kappa_h_scaled_hi(phi, pe, pe_dependence, phi_rcp, table_path))
