@@ -8,6 +8,20 @@ spheres of radius b without hydrodynamic interactions, D = kT/6πηb.  Coefficie
 in units of η; moduli in kT/a³ per φ_b² (kT/b³ without HI).
 """
 
+from micro.dilute.analytic import (
+    f_contact_nohi_steady,
+    f_nohi_oscillatory,
+    f_nohi_steady,
+    f_nohi_steady_large_pe,
+    reduced_oscillatory_nohi,
+)
+from micro.dilute.steady import (
+    LinearResponseResult,
+    SteadyCompressionResult,
+    kappa_curve,
+    linear_response,
+    steady_compression,
+)
 from micro.dilute.temporal import (
     contact_step_response_nohi,
     scaled_pressure_autocorrelation_nohi,
@@ -15,7 +29,17 @@ from micro.dilute.temporal import (
 )
 
 __all__ = [
+    "LinearResponseResult",
+    "SteadyCompressionResult",
     "contact_step_response_nohi",
+    "f_contact_nohi_steady",
+    "f_nohi_oscillatory",
+    "f_nohi_steady",
+    "f_nohi_steady_large_pe",
+    "kappa_curve",
+    "linear_response",
+    "reduced_oscillatory_nohi",
     "scaled_pressure_autocorrelation_nohi",
     "scaled_shear_autocorrelation_nohi",
+    "steady_compression",
 ]

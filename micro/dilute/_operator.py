@@ -1,0 +1,186 @@
+"""Finite-volume discretisation of the radial pair Smoluchowski operator (shared by all solvers).
+
+Every dilute problem of chapters 2–3 has the conservative form (ρ = r/b, ρ ≥ 2)
+
+    (1/ρ²) dK/dρ + λ f = 0,      K = ρ² (G f′ − Pe ρ W f − v′),     v′ = ρ (W − 1),
+
+with λ = 3 Pe for steady compression (eq. 2.27), λ = −iα for oscillation (eq. 3.4) and
+∂f/∂t = (1/ρ²)K′ + 3 Pe f for the transient (eq. 2.26 with g = 1 + Pe f).  The contact no-flux
+condition G f′ = 2W(1 + Pe f) (2 + v′ = 2W) is exactly K(2) = 8, for every Pe and α.
+
+Grid: nodes uniform in u = ln(ρ − 2 + ε) between ln ε and ln(R − 2 + ε) (thesis eq. 3.52; the
+same stretching resolves the compression boundary layer of eq. 2.39 when ε ≲ 1/|Pe| and the
+lubrication layer when ε ≲ (b̂ − 1)).  Control volumes between mid-points in u; the flux through a
+face uses the Scharfetter–Gummel (exponentially fitted) form
+J = (G/h)[B(P) f_{i+1} − B(−P) f_i], B(P) = P/(eᴾ − 1), P = Pe ρ W h / G, which is exact for
+locally constant coefficients and stays monotone when the cell Péclet number is large.  The
+source (ρ²v′)′ is integrated exactly (face values).  Far boundary: the flux through ρ = R is
+that of the exact no-HI far-field solution, f′/f = γ (steady: f ∝ ∫_ρ^∞ σ⁻² e^{Pe σ²/2} dσ;
+oscillatory: f ∝ e^{−√(iα) ρ}/ρ), so R only has to be large enough that G, W ≈ 1 there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import solve_banded
+from scipy.special import erfcx
+
+from micro.dilute._pairhydro import PairHydro
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Stretched radial grid: nodes ``rho`` (N), faces ``rho_f`` (N + 1, first = 2, last = R)."""
+
+    rho: np.ndarray
+    rho_f: np.ndarray
+    eps: float
+
+    @property
+    def n(self) -> int:
+        return self.rho.size
+
+    @property
+    def vol(self) -> np.ndarray:
+        return (self.rho_f[1:] ** 3 - self.rho_f[:-1] ** 3) / 3.0
+
+
+def make_grid(n_points: int, r_max: float, eps: float) -> Grid:
+    """Nodes uniform in u = ln(ρ − 2 + ε) on [2, r_max]; faces at mid-points in u."""
+    if n_points < 8:
+        raise ValueError(f"n_points must be >= 8 (got {n_points})")
+    if not (r_max > 2.0 and np.isfinite(r_max)):
+        raise ValueError(f"r_max must be finite and > 2 (got {r_max!r})")
+    if not (0 < eps < 1e3):
+        raise ValueError(f"eps must be in (0, 1e3) (got {eps!r})")
+    u = np.linspace(np.log(eps), np.log(r_max - 2.0 + eps), n_points)
+    x = np.exp(u) - eps
+    x[0] = 0.0
+    x[-1] = r_max - 2.0
+    uf = 0.5 * (u[1:] + u[:-1])
+    xf = np.concatenate([[0.0], np.exp(uf) - eps, [r_max - 2.0]])
+    return Grid(rho=2.0 + x, rho_f=2.0 + xf, eps=eps)
+
+
+def refine(grid_n: int) -> int:
+    """Point count of the nested grid with half the spacing in u."""
+    return 2 * grid_n - 1
+
+
+@dataclass
+class HydroOnGrid:
+    """G, W, v′ on faces and W, Π on nodes (cached per grid and hydrodynamics)."""
+
+    G_f: np.ndarray
+    W_f: np.ndarray
+    vp_f: np.ndarray
+    W_n: np.ndarray
+    Pi_n: np.ndarray
+
+
+_CACHE: dict = {}
+
+
+def hydro_on_grid(grid: Grid, hyd: PairHydro) -> HydroOnGrid:
+    key = (hyd.mode, hyd.bhat, grid.n, float(grid.rho_f[-1]), grid.eps)
+    hit = _CACHE.get(key)
+    if hit is not None:
+        return hit
+    pts = np.concatenate([grid.rho_f, grid.rho])
+    G, W, Pi = hyd.evaluate(pts)
+    nf = grid.rho_f.size
+    out = HydroOnGrid(G_f=G[:nf], W_f=W[:nf], vp_f=grid.rho_f * (W[:nf] - 1.0),
+                      W_n=W[nf:], Pi_n=Pi[nf:])
+    if len(_CACHE) > 64:
+        _CACHE.clear()
+    _CACHE[key] = out
+    return out
+
+
+def bernoulli(p: np.ndarray) -> np.ndarray:
+    """B(P) = P/(eᴾ − 1), with B(0) = 1, stable for large |P|."""
+    p = np.asarray(p, dtype=float)
+    out = np.empty_like(p)
+    small = np.abs(p) < 1e-8
+    out[small] = 1.0 - 0.5 * p[small]
+    big = p > 700.0
+    out[big] = p[big] * np.exp(-np.minimum(p[big], 1e300))
+    rest = ~(small | big)
+    out[rest] = p[rest] / np.expm1(p[rest])
+    return out
+
+
+def far_gamma_steady(pe: float, r: float) -> float:
+    """f′/f at ρ = R for the exact no-HI far field of steady compression (pe ≤ 0).
+
+    f ∝ I(ρ) = ∫_ρ^∞ σ⁻² e^{Pe σ²/2} dσ, so f′/f = −1/(R² Ĩ(R)) with
+    Ĩ(R) = e^{βR²} I(R) = 1/R − √(πβ) erfcx(√β R), β = −Pe/2 (→ −1/R as Pe → 0).
+    """
+    beta = -0.5 * pe
+    if beta <= 0.0:
+        return -1.0 / r
+    x = np.sqrt(beta) * r
+    if x > 30.0:
+        # asymptotic Ĩ = e^{βR²} I = (1/(2βR³)) Σ (-1)^k (2k+1)!!/(2βR²)^k  (avoids cancellation)
+        z = 1.0 / (2.0 * beta * r * r)
+        series = 1.0 - 3 * z + 15 * z**2 - 105 * z**3 + 945 * z**4
+        itil = z / r * series
+    else:
+        itil = 1.0 / r - np.sqrt(np.pi * beta) * erfcx(x)
+    return -1.0 / (r * r * itil)
+
+
+def assemble(grid: Grid, h: HydroOnGrid, pe: float, gamma_far: complex | None,
+             dirichlet_far: bool = False):
+    """Banded operator of K′ (without the λ term) and its constant part.
+
+    Returns (lower, diag, upper, rhs) such that the finite-volume balance of CV i is
+    lower_i f_{i−1} + diag_i f_i + upper_i f_{i+1} − rhs_i = K_{i+½} − K_{i−½}; add λ·vol_i to
+    the diagonal for the steady/oscillatory problem.
+    """
+    rf = grid.rho_f
+    rho = grid.rho
+    hgt = np.diff(rho)
+    rfi = rf[1:-1]
+    G = h.G_f[1:-1]
+    V = pe * rfi * h.W_f[1:-1]
+    P = V * hgt / G
+    coef = rfi**2 * G / hgt
+    a = coef * bernoulli(P)        # multiplies f_{i+1}
+    c = coef * bernoulli(-P)       # multiplies f_i
+    s = rfi**2 * h.vp_f[1:-1]      # K_{i+1/2} = a f_{i+1} - c f_i - s
+    n = grid.n
+    dtype = complex if np.iscomplexobj(gamma_far) else float
+    lower = np.zeros(n, dtype=dtype)
+    diag = np.zeros(n, dtype=dtype)
+    upper = np.zeros(n, dtype=dtype)
+    rhs = np.zeros(n, dtype=dtype)
+    # face i+1/2 (i = 0..n-2) contributes +K to CV i and -K to CV i+1
+    upper[:-1] += a
+    diag[:-1] -= c
+    rhs[:-1] += s
+    diag[1:] -= a
+    lower[1:] += c
+    rhs[1:] -= s
+    # contact face: K(2) = 8  ->  -K(2) in CV 0
+    rhs[0] += 8.0
+    # far face
+    R = rf[-1]
+    if dirichlet_far:
+        pass  # handled by the caller (row replaced)
+    else:
+        kR = R**2 * (h.G_f[-1] * gamma_far - pe * R * h.W_f[-1])
+        diag[-1] += kR
+        rhs[-1] += R**2 * h.vp_f[-1]
+    return lower, diag, upper, rhs
+
+
+def solve_tridiagonal(lower, diag, upper, rhs):
+    n = diag.size
+    ab = np.zeros((3, n), dtype=np.result_type(lower, diag, upper, rhs))
+    ab[0, 1:] = upper[:-1]
+    ab[1] = diag
+    ab[2, :-1] = lower[1:]
+    return solve_banded((1, 1), ab, rhs, check_finite=False)
