@@ -84,12 +84,15 @@ def f_nohi_steady(r: np.ndarray | float, pe: float) -> np.ndarray | float:
 
 
 def f_contact_nohi_steady(pe: float) -> float:
-    """f(2) of eq. 2.29: −8·... ; −4 at Pe → 0 and −4/3 as Pe → −∞."""
+    """f(2) of eq. 2.29: −4 at Pe → 0 and −4/3 as Pe → −∞."""
     return float(f_nohi_steady(2.0, pe))
 
 
 def f_nohi_steady_large_pe(r: np.ndarray | float, pe: float) -> np.ndarray | float:
-    """Large-|Pe| limit of eq. 2.29 (eq. 2.30): −(4/3) e^{Pe(r²−4)/2}/(r/2)³ (rel. error O(1/|Pe|))."""
+    """Large-|Pe| limit of eq. 2.29 (eq. 2.30): −(4/3) e^{Pe(r²−4)/2}/(r/2)³.
+
+    Relative error O(1/|Pe|) near contact.
+    """
     pe = _check_pe_steady(pe)
     r = np.asarray(r, dtype=float)
     return -(4.0 / 3.0) * np.exp(0.5 * pe * (r * r - 4.0)) / (r / 2.0) ** 3
