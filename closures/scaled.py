@@ -264,7 +264,9 @@ def kappa_h_scaled_hi(phi: ArrayLike, pe: ArrayLike, pe_dependence: str = "table
     pe_hat = _as_pe(pe) / d_hat
     kappa_h0 = KAPPA_E_DILUTE_LINEAR_HI * p**2 * osmotic_pressure(p, phi_rcp=phi_rcp)
     coeff = dilute_coefficient_hi("kappa_E", pe_hat, pe_dependence, table_path)
-    ratio = coeff / dilute_coefficient_hi("kappa_E", np.zeros(1), pe_dependence, table_path)
+    # normalise by the same source's linear-response value (the table's own Pe → 0 value)
+    zero_source = "table" if pe_dependence == "table" else "linear-response"
+    ratio = coeff / dilute_coefficient_hi("kappa_E", np.zeros(1), zero_source, table_path)
     return kappa_h0 * (1.0 + contact_value(p, phi_rcp=phi_rcp) / d_hat * (ratio - 1.0))
 
 

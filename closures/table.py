@@ -19,7 +19,9 @@ Tensor-product PCHIP (Fritsch–Carlson piecewise-cubic Hermite), which reproduc
 exactly, is C¹, and never overshoots: along each axis it is monotone wherever the data are.
 The interpolation variables are chosen so that the tabulated functions are smooth in them:
 
-* φ — as is (the closures are smooth in φ away from packing; tables cluster nodes there);
+* φ — ``log φ`` when the axis starts above zero (then the O(φ²) dilute power laws are
+  straight lines and low-φ nodes can be geometric), φ itself when it includes φ = 0; near
+  packing the two are equivalent and tables cluster nodes there;
 * Pe — ``asinh(Pe / pe_scale)``: linear through Pe = 0 and logarithmic for |Pe| ≫ pe_scale,
   so a grid spanning many decades of both signs is uniform in the variable. ``pe_scale`` is
   the smallest non-zero |Pe| node unless given;
@@ -201,6 +203,9 @@ class ClosureTable:
             raise ValueError(f"pe_scale={self.pe_scale} must be > 0")
         self._log_quantities = tuple(
             q for q, v in self.values.items() if np.any(valid) and np.all(v[valid] > 0.0))
+        # φ is interpolated in log φ when the axis starts above 0 (power laws φⁿ at low φ
+        # become straight lines); a table including φ = 0 uses φ itself
+        self._log_phi = bool("phi" in axes and axes["phi"][0] > 0.0)
         self._prepared: dict[str, tuple] = {}
         self._warned: set[str] = set()
 
@@ -218,6 +223,8 @@ class ClosureTable:
             return np.arcsinh(x / self.pe_scale)
         if name == "bhat":
             return np.log(x - 1.0)
+        if name == "phi" and self._log_phi:
+            return np.log(x)
         return x
 
     def coverage(self) -> dict[str, tuple[float, float]]:
@@ -360,7 +367,9 @@ class ClosureTable:
                                                    default=str)
                 f.attrs["interpolation"] = json.dumps(
                     {"pe_scale": self.pe_scale, "log_quantities": list(self._log_quantities),
-                     "scheme": "tensor-product PCHIP in (phi|log(bhat-1), asinh(pe/pe_scale))"})
+                     "log_phi": self._log_phi,
+                     "scheme": "tensor-product PCHIP in (log phi|phi|log(bhat-1), "
+                               "asinh(pe/pe_scale))"})
                 scales = []
                 for name, ax in self.axes.items():
                     ds = f.create_dataset(f"axes/{name}", data=ax)

@@ -26,8 +26,12 @@ PHI_TOP = 0.638
 
 
 def phi_grid(start: float) -> np.ndarray:
-    """φ nodes: geometric from ``start`` to 0.05, uniform to 0.55, clustered up to 0.638."""
+    """φ nodes: geometric from ``start`` to 0.05, uniform to 0.55, clustered up to 0.638,
+    refined around the switch points of the models."""
     parts = [np.linspace(0.05, 0.55, 101), 0.64 - np.geomspace(0.09, 0.64 - PHI_TOP, 40)]
+    # refine around the points where the models are only C¹ (or C⁰ in φ): the D̂ switches
+    # at 0.30 and 0.35 (thesis eqs. 6.10, 6.17) and the g₀ switch at 0.55
+    parts += [np.linspace(c - 0.01, c + 0.01, 21) for c in (0.30, 0.35, 0.55)]
     if start == 0.0:
         parts.insert(0, np.linspace(0.0, 0.05, 11))
     else:
@@ -58,7 +62,8 @@ def build_tables() -> dict[str, ClosureTable]:
 
     def model_of(role):
         entry = dict(spec[role])
-        return get_model(entry.pop("model")), entry
+        model = get_model(entry.pop("model"))
+        return model, model.check_params(entry)
 
     for role, fname, quantity, start, norm in [
         ("osmotic_pressure", "default_osmotic_pressure.h5", "pi", 0.0, "Pi/(n k T)"),
