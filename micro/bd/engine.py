@@ -1,0 +1,268 @@
+"""Hard-sphere Brownian-dynamics engine without hydrodynamic interactions (thesis §5.3, §6.2).
+
+Conventions (DESIGN §2): lengths in the sphere radius b (no HI: the hydrodynamic and
+thermodynamic radii coincide), time τ = t·2D/b² with D = kT/(6πηb), Pe = (1/3)⟨e⟩b²/(2D)
+(negative in compression).  In these units the Brownian displacement of a sphere in a step
+Δτ has variance Δτ·b² per component, and the box length changes as dL/dτ = Pe·L, so
+φ(τ) = φ(0)·exp(−3Pe·τ) (thesis eq. 6.2).
+
+The per-step collision moment M (see :mod:`micro.bd._kernels`) gives the particle stress of
+eqs. 5.8–5.9 / 6.3–6.4,
+
+    Σᴾ/(nkT) = −I − M/(N Δτ),        Π/(nkT) = 1 + tr M/(3 N Δτ)        (eq. 5.10),
+
+with F^P = 6πηb Δx^HS/Δt, i.e. F^P b/kT = 2Δx^HS/(Δτ b).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _kernels as K
+
+#: Largest volume fraction accepted anywhere (random close packing of monodisperse spheres).
+PHI_MAX = 0.64
+#: Largest step accepted: the Brownian rms displacement √Δτ must stay well below the radius.
+DT_MAX = 0.02
+ARM_MODES = {"overlap": 0, "contact": 1}
+
+
+def sphere_volume_fraction(n: int, L: float) -> float:
+    """Volume fraction φ = N (4π/3) b³ / L³ of N spheres of radius 1 in a cube of side L."""
+    return n * (4.0 * math.pi / 3.0) / L**3
+
+
+def box_length(n: int, phi: float) -> float:
+    """Box side L (units b) holding N spheres of radius b at volume fraction φ."""
+    return (n * (4.0 * math.pi / 3.0) / phi) ** (1.0 / 3.0)
+
+
+def carnahan_starling_g0(phi):
+    """Contact value g₀(2; φ) = (1 − φ/2)/(1 − φ)³ (Carnahan–Starling, thesis eq. 5.12)."""
+    phi = np.asarray(phi, dtype=float)
+    return (1.0 - 0.5 * phi) / (1.0 - phi) ** 3
+
+
+def carnahan_starling_pressure(phi):
+    """Equilibrium osmotic pressure Π₀/(nkT) = 1 + 4φ g₀(2; φ) (thesis eq. 5.11)."""
+    phi = np.asarray(phi, dtype=float)
+    return 1.0 + 4.0 * phi * carnahan_starling_g0(phi)
+
+
+def pressure_from_moments(moments: np.ndarray, n: int, dt) -> np.ndarray:
+    """Per-step osmotic pressure Π/(nkT) = 1 + tr M/(3NΔτ) from collision moments (K, 6)."""
+    m = np.asarray(moments)
+    return 1.0 + (m[..., 0] + m[..., 1] + m[..., 2]) / (3.0 * n * np.asarray(dt))
+
+
+def stress_from_moments(moments: np.ndarray, n: int, dt) -> np.ndarray:
+    """Per-step particle stress Σᴾ/(nkT) (K, 6; xx, yy, zz, xy, xz, yz) from moments.
+
+    Σᴾ/(nkT) = −δ − M/(NΔτ): compressive collisions make the normal stress negative.
+    """
+    m = np.asarray(moments, dtype=float)
+    dt = np.asarray(dt, dtype=float)
+    s = -m / (n * (dt[..., None] if dt.ndim else dt))
+    s[..., :3] -= 1.0
+    return s
+
+
+def default_skin(dt: float) -> float:
+    """Verlet skin (units b) for an effective step Δτ: 20√Δτ clipped to [0.1, 0.6]."""
+    return float(np.clip(20.0 * math.sqrt(dt), 0.1, 0.6))
+
+
+@dataclass
+class BDState:
+    """A configuration of N hard spheres of radius 1 (units b) in a periodic cube.
+
+    Attributes
+    ----------
+    pos : (N, 3) positions in [0, L).
+    L : box side (units b).
+    unwrapped : (N, 3) cumulative Brownian + collision displacement since creation
+        (affine displacements excluded), for the mean-square displacement.
+    time : elapsed τ = t·2D/b².
+    steps : steps taken.
+    """
+
+    pos: np.ndarray
+    L: float
+    unwrapped: np.ndarray = field(default=None)  # type: ignore[assignment]
+    time: float = 0.0
+    steps: int = 0
+
+    def __post_init__(self) -> None:
+        self.pos = np.ascontiguousarray(self.pos, dtype=np.float64)
+        if self.pos.ndim != 2 or self.pos.shape[1] != 3:
+            raise ValueError(f"pos must have shape (N, 3), got {self.pos.shape}")
+        if self.unwrapped is None:
+            self.unwrapped = self.pos.copy()
+        self.unwrapped = np.ascontiguousarray(self.unwrapped, dtype=np.float64)
+        self.L = float(self.L)
+
+    @property
+    def n(self) -> int:
+        """Number of spheres."""
+        return self.pos.shape[0]
+
+    @property
+    def phi(self) -> float:
+        """Volume fraction."""
+        return sphere_volume_fraction(self.n, self.L)
+
+    def copy(self) -> BDState:
+        """Deep copy."""
+        return BDState(self.pos.copy(), self.L, self.unwrapped.copy(), self.time, self.steps)
+
+    def min_separation(self) -> float:
+        """Smallest minimum-image centre distance (units b); 2 means touching."""
+        return float(min_pair_distance(self.pos, self.L))
+
+
+def min_pair_distance(pos: np.ndarray, L: float) -> float:
+    """Smallest minimum-image pair distance (uses the cell list; O(N))."""
+    pos = np.ascontiguousarray(pos, dtype=np.float64)
+    n = pos.shape[0]
+    rc = min(2.5, 0.5 * L * 0.999)
+    cap = n * 64 + 64
+    pi = np.empty(cap, np.int64)
+    pj = np.empty(cap, np.int64)
+    npair = K.build_pairs(pos, L, rc, pi, pj)
+    if npair < 0:
+        raise RuntimeError("pair list overflow in min_pair_distance")
+    if npair == 0:
+        return rc
+    d = pos[pj[:npair]] - pos[pi[:npair]]
+    d -= L * np.round(d / L)
+    return float(np.sqrt((d * d).sum(axis=1)).min())
+
+
+def _check_dt(dt: float, name: str = "dt") -> None:
+    if not (np.isfinite(dt) and 0.0 < dt <= DT_MAX):
+        raise ValueError(
+            f"{name} = {dt!r} is outside the allowed range (0, {DT_MAX}]: larger steps move "
+            "spheres by a sizeable fraction of their radius and the overlap resolution "
+            "no longer represents hard-sphere collisions"
+        )
+
+
+class BDEngine:
+    """Advance a :class:`BDState` with the potential-free hard-sphere algorithm.
+
+    Parameters
+    ----------
+    state : BDState
+        Modified in place.
+    dt : float
+        Effective step Δτ (units b²/(2D)); the caller applies the Δτ/|Pe| rescaling.
+    pe : float
+        Péclet number Pe = (1/3)⟨e⟩b²/(2D); the box and positions scale by 1 + Pe·Δτ per step.
+    skin : float, optional
+        Verlet skin (units b); default :func:`default_skin`.
+    arm : {"overlap", "contact"}
+        Moment arm of the collision stress: the pre-resolution separation r (default) or the
+        contact distance 2.  Both converge to the same Δτ → 0 limit.
+    max_sweeps : int
+        Overlap-resolution sweeps allowed per step before giving up.
+    """
+
+    def __init__(self, state: BDState, dt: float, pe: float = 0.0, skin: float | None = None,
+                 arm: str = "overlap", max_sweeps: int = 100_000) -> None:
+        _check_dt(dt)
+        if arm not in ARM_MODES:
+            raise ValueError(f"arm = {arm!r}; allowed: {sorted(ARM_MODES)}")
+        if not np.isfinite(pe) or abs(pe * dt) >= 0.05:
+            raise ValueError(
+                f"pe*dt = {pe * dt!r}: |Pe·Δτ| must be < 0.05 (use the Δτ/|Pe| rescaling)")
+        self.state = state
+        self.dt = float(dt)
+        self.pe = float(pe)
+        self.arm = arm
+        self.max_sweeps = int(max_sweeps)
+        self.skin = default_skin(dt) if skin is None else float(skin)
+        self._fit_skin()
+        n = state.n
+        self._cap = n * int(math.ceil((self.rc + 1.2) ** 3 / 2.0)) + 64
+        self._pi = np.empty(self._cap, np.int64)
+        self._pj = np.empty(self._cap, np.int64)
+        self._np = np.zeros(1, np.int64)
+        self._lb = np.full(1, -1.0)  # L at the last list build; <= 0 means "no valid list"
+        self._ref = np.zeros((n, 3))
+        self.rebuilds = 0
+
+    def _fit_skin(self) -> None:
+        L = self.state.L
+        room = 0.5 * L * (1.0 - 1e-9) - 2.0
+        if room < 0.02:
+            nmin = int(math.ceil(self.state.phi * 4.04**3 / (4.0 * math.pi / 3.0)))
+            raise ValueError(
+                f"n = {self.state.n} is too small at phi = {self.state.phi:.4f}: the box side "
+                f"L = {L:.3f} b must exceed 2·(2 + 0.02) b for the minimum-image convention "
+                f"(need n ≥ {max(nmin, 2)})")
+        self.skin = min(self.skin, room)
+
+    @property
+    def rc(self) -> float:
+        """Verlet list radius 2 + skin."""
+        return 2.0 + self.skin
+
+    def invalidate(self) -> None:
+        """Force a pair-list rebuild at the next step (used at chunk boundaries)."""
+        self._lb[0] = -1.0
+
+    def run(self, noise: np.ndarray, fscale: float | None = None) -> tuple[np.ndarray, ...]:
+        """Take ``noise.shape[0]`` steps with the given standard-normal numbers (K, N, 3).
+
+        Returns
+        -------
+        moments : (K, 6) collision moments; box : (K,) box side after each step;
+        sweeps : (K,) overlap sweeps per step.
+        """
+        st = self.state
+        noise = np.ascontiguousarray(noise, dtype=np.float64)
+        k = noise.shape[0]
+        if noise.shape[1:] != (st.n, 3):
+            raise ValueError(f"noise must have shape (K, {st.n}, 3), got {noise.shape}")
+        f = 1.0 + self.pe * self.dt if fscale is None else float(fscale)
+        if f < 1.0:
+            self._fit_skin_after(f ** k)
+        moments = np.zeros((k, 6))
+        box = np.empty(k)
+        sweeps = np.zeros(k, np.int32)
+        status, L, info = K.run_steps(
+            st.pos, st.unwrapped, st.L, noise, math.sqrt(self.dt), f, self.rc, self._lb,
+            self._ref, self._pi, self._pj, self._np, self.max_sweeps, ARM_MODES[self.arm],
+            moments, box, sweeps)
+        if status != K.OK:
+            msg = {
+                K.ERR_NOT_RESOLVED: (
+                    f"overlaps not resolved within {self.max_sweeps} sweeps at phi = "
+                    f"{sphere_volume_fraction(st.n, L):.4f}: dt = {self.dt} is too large "
+                    "for this volume fraction; use a smaller step"),
+                K.ERR_PAIR_OVERFLOW: "pair list overflow (phi above packing?)",
+                K.ERR_BOX_TOO_SMALL: (
+                    f"box side L = {L:.3f} b became too small for the minimum-image "
+                    f"convention with n = {st.n}; use more particles"),
+            }[status]
+            raise RuntimeError(msg)
+        st.L = L
+        st.steps += k
+        st.time += k * self.dt
+        self.rebuilds += info
+        return moments, box, sweeps
+
+    def _fit_skin_after(self, shrink: float) -> None:
+        """Reduce the skin if the box will shrink below what the minimum image allows."""
+        L_end = self.state.L * shrink
+        room = 0.5 * L_end * (1.0 - 1e-9) - 2.0
+        if room < 0.02:
+            raise ValueError(
+                f"box side would shrink to L = {L_end:.3f} b with n = {self.state.n}: too few "
+                "particles for the minimum-image convention at this volume fraction")
+        if room < self.skin:
+            self.skin = room
+            self.invalidate()

@@ -1,0 +1,90 @@
+"""Bond-orientational order (Steinhardt Q₆) to detect crystallisation of hard-sphere states.
+
+Bonds join spheres closer than ``r_bond`` (default 2.8 b = 1.4 diameters, the first minimum of
+g(r) in the dense fluid).  The global order parameter
+
+    Q₆ = [ (4π/13) Σ_m |⟨Y₆ₘ(r̂)⟩_bonds|² ]^{1/2}
+
+is ≈ 0.575 for a perfect fcc crystal and O(N_bonds^{-1/2}) (≈ 0.02 for N = 1000) in the fluid.
+The local criterion of ten Wolde, Ruiz-Montero & Frenkel (1996) marks a sphere solid-like
+when at least ``min_solid_bonds`` of its bonds have a normalised q₆(i)·q₆(j)* > ``d_c``.
+A state is flagged *crystallised* when Q₆ > 0.15 or more than 10 % of the spheres are
+solid-like (a dense fluid at φ = 0.55 has a few per cent).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.special import sph_harm_y
+
+from . import _kernels as K
+
+
+@dataclass
+class BondOrder:
+    """Result of :func:`bond_order`."""
+
+    q6: float
+    solid_fraction: float
+    mean_bonds: float
+    crystallised: bool
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict."""
+        return {"q6": self.q6, "solid_fraction": self.solid_fraction,
+                "mean_bonds": self.mean_bonds, "crystallised": bool(self.crystallised)}
+
+
+def bond_order(pos: np.ndarray, L: float, r_bond: float = 2.8, d_c: float = 0.7,
+               min_solid_bonds: int = 7) -> BondOrder:
+    """Global Q₆ and the solid-like fraction of a periodic configuration (units b)."""
+    pos = np.ascontiguousarray(pos, dtype=np.float64)
+    n = pos.shape[0]
+    r_bond = min(r_bond, 0.5 * L * 0.999)
+    cap = n * 80 + 64
+    pi = np.empty(cap, np.int64)
+    pj = np.empty(cap, np.int64)
+    npair = K.build_pairs(pos, L, r_bond, pi, pj)
+    if npair <= 0:
+        return BondOrder(0.0, 0.0, 0.0, False)
+    i, j = pi[:npair], pj[:npair]
+    d = pos[j] - pos[i]
+    d -= L * np.round(d / L)
+    r = np.sqrt((d * d).sum(axis=1))
+    theta = np.arccos(np.clip(d[:, 2] / r, -1.0, 1.0))
+    azim = np.arctan2(d[:, 1], d[:, 0])
+    m = np.arange(0, 7)
+    y = sph_harm_y(6, m[None, :], theta[:, None], azim[:, None])  # (bonds, 7), m >= 0
+    # Y_{6,-m}(r̂) = (-1)^m conj(Y_{6m}); the reversed bond has Y_6m(-r̂) = Y_6m(r̂) (l even)
+    qsum = np.zeros((n, 7), complex)
+    np.add.at(qsum, i, y)
+    np.add.at(qsum, j, y)
+    nb = np.bincount(i, minlength=n) + np.bincount(j, minlength=n)
+    wts = np.ones(7) * 2.0
+    wts[0] = 1.0
+    tot = qsum.sum(axis=0) / (2.0 * npair)
+    q6 = float(np.sqrt(4.0 * np.pi / 13.0 * np.sum(wts * np.abs(tot) ** 2)))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        q = qsum / np.maximum(nb, 1)[:, None]
+        norm = np.sqrt(np.sum(wts * np.abs(q) ** 2, axis=1))
+        qn = q / np.where(norm > 0, norm, 1.0)[:, None]
+    dot = np.sum(wts * np.real(qn[i] * np.conj(qn[j])), axis=1)
+    solid_bond = dot > d_c
+    cnt = np.bincount(i[solid_bond], minlength=n) + np.bincount(j[solid_bond], minlength=n)
+    sf = float(np.mean(cnt >= min_solid_bonds))
+    return BondOrder(q6=q6, solid_fraction=sf, mean_bonds=float(nb.mean()),
+                     crystallised=bool(q6 > 0.15 or sf > 0.10))
+
+
+def fcc_lattice(cells: int, phi: float) -> tuple[np.ndarray, float]:
+    """An fcc crystal of 4·cells³ spheres (radius 1) at volume fraction φ; returns (pos, L)."""
+    n = 4 * cells**3
+    L = (n * 4.0 * np.pi / 3.0 / phi) ** (1.0 / 3.0)
+    a = L / cells
+    basis = np.array([[0, 0, 0], [0.5, 0.5, 0], [0.5, 0, 0.5], [0, 0.5, 0.5]])
+    g = np.arange(cells)
+    cell = np.array(np.meshgrid(g, g, g, indexing="ij")).reshape(3, -1).T
+    pos = ((cell[:, None, :] + basis[None, :, :]).reshape(-1, 3) + 0.25) * a
+    return pos, L
