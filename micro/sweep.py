@@ -95,6 +95,8 @@ __all__ = [
 SPEC_FORMAT_VERSION = 1
 POINT_FORMAT_VERSION = 1
 _NOT_IMPLEMENTED_SOURCES = ("sd", "asd")
+#: Most compressive Pe the steady dilute solver accepts (micro.dilute.steady.PE_MIN).
+DILUTE_PE_MIN = -1e5
 
 
 # --------------------------------------------------------------------------------------------
@@ -588,17 +590,22 @@ class DiluteSource(SweepSource):
     """Steady compression/expansion in the O(φ²) pair theory (``micro.dilute``).
 
     grid
-        ``pe`` (required; nonzero; Pe_b = (1/3)⟨e⟩b²/(2D), negative in compression),
+        ``pe`` (required, −10⁵ ≤ Pe ≤ 0: steady compression, Pe = 0 the linear-response
+        limit; expansion has no steady pair microstructure, thesis §2.3.1;
+        Pe_b = (1/3)⟨e⟩b²/(2D)),
         ``bhat`` (b̂ = b/a > 1, only with ``hydrodynamics: full``; default: the solver's),
         ``phi`` (optional, 0 < φ < 0.64, only with ``hydrodynamics: none``: assemble the
         scaled-dilute closure κ(φ, Pe) of thesis eqs 6.10–6.11, see the module docstring).
     numerics
-        ``hydrodynamics`` (``none`` | ``full``), ``n_points`` (radial grid, 16–100000),
-        ``r_max`` (outer radius in units of b, > 2).
+        ``hydrodynamics`` (``none`` | ``full``), ``r_max`` (outer radius in units of b,
+        10–10¹²), optional ``n_points`` (coarse radial grid, 16–100000; default ``null``: the
+        solver's choice from ``points_per_decade``, default 40) and ``richardson`` (default
+        true: nested-grid extrapolation with an error estimate).
     quantities
         ``kappa_total``, ``kappa_B``, ``kappa_P``, ``kappa_E`` (κ/(η φ_b²) for the raw table,
         κ/η for the scaled-dilute table) and ``f_contact`` (raw table only).  The theory is
-        deterministic: the table has no standard errors.
+        deterministic: the table's ``errors`` are the solver's Richardson discretisation error
+        estimates (|fine − coarse|/3), scaled like the values.
     """
 
     name = "dilute"
@@ -612,7 +619,7 @@ class DiluteSource(SweepSource):
             return None
         out: dict[str, list[float]] = {}
         if "pe" in g:
-            pe = chk.axis(g["pe"], "grid.pe", lo=-1e6, hi=1e6, nonzero=True)
+            pe = chk.axis(g["pe"], "grid.pe", lo=DILUTE_PE_MIN, hi=0.0)
             if pe is not None:
                 out["pe"] = pe
         if "bhat" in g:
@@ -626,18 +633,30 @@ class DiluteSource(SweepSource):
         return out if len(out) == len(g) else None
 
     def validate_numerics(self, numerics: Any, chk: _Checker) -> dict[str, Any] | None:
-        m = chk.mapping(numerics, "numerics", required=("hydrodynamics", "n_points", "r_max"))
+        m = chk.mapping(numerics, "numerics", required=("hydrodynamics", "r_max"),
+                        optional=("n_points", "points_per_decade", "richardson"))
         if m is None:
             return None
         out = {
             "hydrodynamics": chk.choice(m.get("hydrodynamics"), "numerics.hydrodynamics",
                                         ("none", "full")) if "hydrodynamics" in m else None,
-            "n_points": chk.number(m.get("n_points"), "numerics.n_points", lo=16, hi=100000,
-                                   integer=True) if "n_points" in m else None,
-            "r_max": chk.number(m.get("r_max"), "numerics.r_max", lo=2.0, hi=1e6,
-                                lo_open=True) if "r_max" in m else None,
+            "r_max": chk.number(m.get("r_max"), "numerics.r_max", lo=10.0, hi=1e12)
+            if "r_max" in m else None,
+            "points_per_decade": chk.number(m.get("points_per_decade", 40.0),
+                                            "numerics.points_per_decade", lo=4.0, hi=10000.0),
         }
-        return None if any(v is None for v in out.values()) else out
+        n = m.get("n_points")
+        out["n_points"] = None if n is None else chk.number(n, "numerics.n_points", lo=16,
+                                                            hi=100000, integer=True)
+        rich = m.get("richardson", True)
+        if not isinstance(rich, bool):
+            chk.err("numerics.richardson", f"expected true/false, got {rich!r}")
+            return None
+        out["richardson"] = rich
+        if any(out[k] is None for k in ("hydrodynamics", "r_max", "points_per_decade")) or (
+                n is not None and out["n_points"] is None):
+            return None
+        return out
 
     def validate_combination(self, grid: dict, numerics: dict, chk: _Checker) -> None:
         if numerics["hydrodynamics"] == "none" and "bhat" in grid:
@@ -647,6 +666,12 @@ class DiluteSource(SweepSource):
             chk.err("grid.phi", "the scaled-dilute φ map (thesis eqs 6.10-6.11) is defined for "
                                 "hydrodynamics: none only; remove grid.phi or set "
                                 "numerics.hydrodynamics: none")
+        if "phi" in grid and "pe" in grid:
+            worst = min(grid["pe"]) / float(scaled_dilute_dhat(max(grid["phi"])))
+            if worst < DILUTE_PE_MIN:
+                chk.err("grid.pe", f"the scaled-dilute map needs the dilute solution at "
+                                   f"Pe/D̂(phi_max) = {worst:.4g}, below the solver's limit "
+                                   f"{DILUTE_PE_MIN:g}; reduce |pe| or the largest phi")
 
     def point_params(self, spec: SweepSpec) -> Iterable[dict[str, Any]]:
         g = spec.grid
@@ -668,8 +693,15 @@ class DiluteSource(SweepSource):
         from micro.dilute import steady_compression
         res = steady_compression(pe=params["pe"], bhat=params.get("bhat"),
                                  hydrodynamics=numerics["hydrodynamics"],
-                                 n_points=numerics["n_points"], r_max=numerics["r_max"])
-        out = {q: float(getattr(res, q)) for q in (*self.quantities, "f_contact")}
+                                 n_points=numerics["n_points"], r_max=numerics["r_max"],
+                                 points_per_decade=numerics["points_per_decade"],
+                                 richardson=numerics["richardson"], keep_profile=False)
+        out: dict[str, Any] = {q: float(getattr(res, q)) for q in (*self.quantities, "f_contact")}
+        est = res.error_estimate or {}
+        for q in (*self.quantities, "f_contact"):
+            out[q + "_err"] = float(est[q]) if q in est else float("nan")
+        out["grid_points"] = int(res.grid_points)
+        out["eps"] = float(res.eps)
         return out
 
     def assemble(self, spec: SweepSpec, records: dict[str, dict | None]) -> dict[str, Any]:
@@ -684,6 +716,7 @@ class DiluteSource(SweepSource):
             phi, pe = np.asarray(g["phi"]), np.asarray(g["pe"])
             shape = (phi.size, pe.size)
             vals = {q: np.full(shape, np.nan) for q in self.quantities}
+            errs = {q: np.full(shape, np.nan) for q in self.quantities}
             valid = np.zeros(shape, dtype=bool)
             pref = phi ** 2 * scaled_dilute_g0(phi) / scaled_dilute_dhat(phi)
             for i, ph in enumerate(phi):
@@ -694,6 +727,7 @@ class DiluteSource(SweepSource):
                         continue
                     for q in self.quantities:
                         vals[q][i, j] = pref[i] * r[q]
+                        errs[q][i, j] = pref[i] * r[q + "_err"]
                     valid[i, j] = all(np.isfinite(vals[q][i, j]) for q in self.quantities)
             axes = {"phi": phi, "pe": pe}
             source = "scaled-dilute"
@@ -716,6 +750,7 @@ class DiluteSource(SweepSource):
                 cells = [((j,), {"pe": float(p)}) for j, p in enumerate(pe)]
                 shape = (pe.size,)
             vals = {q: np.full(shape, np.nan) for q in quants}
+            errs = {q: np.full(shape, np.nan) for q in quants}
             valid = np.zeros(shape, dtype=bool)
             for idx, params in cells:
                 r = rec(params)
@@ -723,13 +758,19 @@ class DiluteSource(SweepSource):
                     continue
                 for q in quants:
                     vals[q][idx] = r[q]
+                    errs[q][idx] = r[q + "_err"]
                 valid[idx] = all(np.isfinite(vals[q][idx]) for q in quants)
             source = "dilute"
             hi = "a" if num["hydrodynamics"] == "full" else "b"
             norm = (f"kappa_*: kappa/(eta phi_b^2), O(phi_b^2) pair-theory coefficients; "
                     f"f_contact: f(r=2)/Pe_b; Pe = Pe_b = (1/3)<e> b^2/(2D), "
                     f"D = kT/(6 pi eta {hi}), negative in compression; bhat = b/a")
-        return {"axes": axes, "values": vals, "errors": None, "valid": valid,
+        if num["richardson"]:
+            norm += ("; errors: Richardson discretisation error estimates |fine - coarse|/3 "
+                     "(deterministic theory, not statistical)")
+        else:
+            errs = None
+        return {"axes": axes, "values": vals, "errors": errs, "valid": valid,
                 "source": source, "normalization": norm}
 
 
@@ -943,6 +984,25 @@ def _limit_threads() -> None:
             pass
 
 
+def _worker_init() -> None:
+    """Initializer of the local pool: one thread, and die with the driver (Linux).
+
+    ``PR_SET_PDEATHSIG`` makes the kernel send SIGTERM to the worker when the driver process
+    dies, so a driver killed with SIGKILL leaves no orphaned workers computing on.
+    """
+    _limit_threads()
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+            import signal
+            libc = ctypes.CDLL("libc.so.6", use_errno=True)
+            libc.prctl(1, int(signal.SIGTERM), 0, 0, 0)     # 1 = PR_SET_PDEATHSIG
+            if os.getppid() == 1:                           # driver already gone
+                os._exit(1)
+        except (OSError, AttributeError):                   # pragma: no cover
+            pass
+
+
 def _run_point(source_ref: str, source: str, key: str, params: dict, numerics: dict,
                seed: int) -> dict[str, Any]:
     """Compute one point in a worker; never raises (errors become a failed record)."""
@@ -974,7 +1034,7 @@ def default_executor(max_workers: int | None = None) -> cf.ProcessPoolExecutor:
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     n = max_workers or max(1, (os.cpu_count() or 1))
     return cf.ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
-                                  initializer=_limit_threads)
+                                  initializer=_worker_init)
 
 
 # --------------------------------------------------------------------------------------------

@@ -89,6 +89,23 @@ def dask_executor(workers: int | None = None, scheduler: str | None = None,
             cluster.close()
 
 
+def _sigterm_is_interrupt() -> None:
+    """Treat SIGTERM (batch-system cancel, ``kill``) like Ctrl-C: stop submitting, keep every
+    finished point, exit 130.  Only in the main thread (signal handlers cannot be set else)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return
+
+    def handler(signum, frame):
+        raise KeyboardInterrupt(f"signal {signum}")
+
+    signal.signal(signal.SIGTERM, handler)
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:   # started in a background job
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``python -m micro sweep``; returns the exit status.
 
@@ -108,6 +125,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"micro sweep: {exc}", file=sys.stderr)
         return 2
     progress = False if (args.no_progress or args.json) else None
+    _sigterm_is_interrupt()
     t0 = time.perf_counter()
     where = "none"
     try:
@@ -128,13 +146,18 @@ def main(argv: list[str] | None = None) -> int:
                                     table_valid=[int(table.valid.sum()), int(table.valid.size)])
             report.wall_time_s = time.perf_counter() - t0
             extra = {"points_missing": counts["missing"]}
-        elif args.executor == "dask" or args.scheduler or args.scheduler_file:
+        elif (args.executor == "dask" or args.scheduler or args.scheduler_file) and any(
+                st.state != "complete" and not (st.state == "failed" and args.no_retry_failed)
+                for st in sw.scan_points(spec).values()):
             with dask_executor(args.workers, args.scheduler, args.scheduler_file) as (ex, where):
                 report = sw.run_sweep(spec, ex, retry_failed=not args.no_retry_failed,
                                       progress=progress)
             extra = {}
         else:
-            where = f"local process pool ({args.workers or os.cpu_count()} workers)"
+            if args.executor == "dask" or args.scheduler or args.scheduler_file:
+                where = "none (every point already complete)"
+            else:
+                where = f"local process pool ({args.workers or os.cpu_count()} workers)"
             report = sw.run_sweep(spec, None, max_workers=args.workers,
                                   retry_failed=not args.no_retry_failed, progress=progress)
             extra = {}
