@@ -775,27 +775,35 @@ class DiluteSource(SweepSource):
 
 
 class BDSource(SweepSource):
-    """Brownian-dynamics compression of hard spheres without HI (``micro.bd``).
+    """Brownian-dynamics compression of hard spheres without HI (``micro.bd.compression_run``).
 
     One point is one Pe and one *chunk* of ``runs_per_point`` independent compression runs,
-    each compressing from the solver's start volume fraction through every φ target of the
-    grid; chunks of one Pe combine at assembly (realisation-weighted means, standard errors
-    from the chunks' own realisation errors).
+    each compressing from ``phi_start`` through every φ target of the grid (thesis §6.3);
+    chunks of one Pe combine at assembly: realisation-weighted means, and standard errors
+    SE = √(Σ nᵢ² SEᵢ²)/Σ nᵢ from the chunks' own realisation errors (nᵢ realisations that
+    reached the target).  A Pe with a failed or missing chunk is masked invalid, never
+    assembled from fewer realisations than the spec asks for.
 
     grid
-        ``pe`` (required, < 0: compression; Pe = (1/3)⟨e⟩b²/(2D), D = kT/(6πηb)),
-        ``phi`` (required, the φ targets, 0 < φ < 0.64).
+        ``pe`` (required, −10⁵ ≤ Pe ≤ −10⁻³: compression; Pe = (1/3)⟨e⟩b²/(2D),
+        D = kT/(6πηb)); ``phi`` (required, the φ targets, phi_start + window < φ ≤ 0.6).
     numerics
-        ``n`` (particles, 2–10⁶), ``dt`` (Δτ in b²/(2D), (0, 0.1]), ``runs`` (realisations
-        per Pe, ≥ 1), ``runs_per_point`` (realisations per point file, divides ``runs``).
+        ``n`` (spheres, 2–10⁶), ``runs`` (realisations per Pe), ``runs_per_point``
+        (realisations per point file, ≥ 2, divides ``runs``), optional ``dt`` (Δτ after
+        ``phi_switch``, default 2e-4), ``dt_initial`` (default 1e-3), ``phi_switch`` (0.09),
+        ``phi_start`` (0.01), ``window`` (half width of the φ averaging window, 0.01); both
+        steps are divided by |Pe| for |Pe| > 1 by the solver.
     quantities
-        ``pressure`` (Π/nkT) and ``kappa_P`` (κᴾ/η, thesis eq. 6.7), with standard errors.
+        ``pressure`` (Π/nkT) and ``kappa_P`` (κᴾ/η = (3/4)φ(Π − Π₀)/Pe, thesis eq. 6.7, Π₀
+        Carnahan–Starling), with standard errors over realisations.
     """
 
     name = "bd"
     model_version = "bd-compression-1"
     ref = "micro.sweep:BD"
     quantities = ("pressure", "kappa_P")
+    defaults = {"dt": 2e-4, "dt_initial": 1e-3, "phi_switch": 0.09, "phi_start": 0.01,
+                "window": 0.01}
 
     def validate_grid(self, grid: Any, chk: _Checker) -> dict[str, list[float]] | None:
         g = chk.mapping(grid, "grid", required=("pe", "phi"))
@@ -803,29 +811,38 @@ class BDSource(SweepSource):
             return None
         out: dict[str, list[float]] = {}
         if "pe" in g:
-            pe = chk.axis(g["pe"], "grid.pe", lo=-1e6, hi=0.0, hi_open=True)
+            pe = chk.axis(g["pe"], "grid.pe", lo=-1e5, hi=-1e-3)
             if pe is not None:
                 out["pe"] = pe
         if "phi" in g:
-            ph = chk.axis(g["phi"], "grid.phi", lo=0.0, hi=0.64, lo_open=True, hi_open=True)
+            ph = chk.axis(g["phi"], "grid.phi", lo=0.0, hi=0.6, lo_open=True)
             if ph is not None:
                 out["phi"] = ph
         return out if len(out) == 2 else None
 
     def validate_numerics(self, numerics: Any, chk: _Checker) -> dict[str, Any] | None:
-        m = chk.mapping(numerics, "numerics", required=("n", "dt", "runs", "runs_per_point"))
+        m = chk.mapping(numerics, "numerics", required=("n", "runs", "runs_per_point"),
+                        optional=tuple(self.defaults))
         if m is None:
             return None
         out = {
             "n": chk.number(m.get("n"), "numerics.n", lo=2, hi=1_000_000, integer=True)
             if "n" in m else None,
-            "dt": chk.number(m.get("dt"), "numerics.dt", lo=0.0, hi=0.1, lo_open=True)
-            if "dt" in m else None,
-            "runs": chk.number(m.get("runs"), "numerics.runs", lo=1, hi=1_000_000, integer=True)
+            "runs": chk.number(m.get("runs"), "numerics.runs", lo=2, hi=1_000_000, integer=True)
             if "runs" in m else None,
             "runs_per_point": chk.number(m.get("runs_per_point"), "numerics.runs_per_point",
-                                         lo=1, hi=1_000_000, integer=True)
+                                         lo=2, hi=1_000_000, integer=True)
             if "runs_per_point" in m else None,
+            "dt": chk.number(m.get("dt", self.defaults["dt"]), "numerics.dt", lo=0.0, hi=0.02,
+                             lo_open=True),
+            "dt_initial": chk.number(m.get("dt_initial", self.defaults["dt_initial"]),
+                                     "numerics.dt_initial", lo=0.0, hi=0.02, lo_open=True),
+            "phi_switch": chk.number(m.get("phi_switch", self.defaults["phi_switch"]),
+                                     "numerics.phi_switch", lo=0.0, hi=0.6),
+            "phi_start": chk.number(m.get("phi_start", self.defaults["phi_start"]),
+                                    "numerics.phi_start", lo=0.0, hi=0.5, lo_open=True),
+            "window": chk.number(m.get("window", self.defaults["window"]), "numerics.window",
+                                 lo=0.0, hi=0.1, lo_open=True),
         }
         if any(v is None for v in out.values()):
             return None
@@ -835,10 +852,18 @@ class BDSource(SweepSource):
             return None
         return out
 
+    def validate_combination(self, grid: dict, numerics: dict, chk: _Checker) -> None:
+        lo = numerics["phi_start"] + numerics["window"]
+        for i, p in enumerate(grid["phi"]):
+            if p <= lo:
+                chk.err(f"grid.phi[{i}]", f"value {p} must exceed numerics.phi_start + "
+                                          f"numerics.window = {lo:g}")
+
     def point_numerics(self, spec: SweepSpec) -> dict[str, Any]:
-        n = spec.numerics
-        return {"n": n["n"], "dt": n["dt"], "runs": n["runs_per_point"],
-                "phi_targets": list(spec.grid["phi"])}
+        n = dict(spec.numerics)
+        n["runs"] = n.pop("runs_per_point")
+        n["phi_targets"] = list(spec.grid["phi"])
+        return n
 
     def point_params(self, spec: SweepSpec) -> Iterable[dict[str, Any]]:
         chunks = spec.numerics["runs"] // spec.numerics["runs_per_point"]
@@ -849,13 +874,18 @@ class BDSource(SweepSource):
     def compute(self, params: dict[str, Any], numerics: dict[str, Any],
                 seed: int) -> dict[str, Any]:
         from micro.bd import compression_run
-        res = compression_run(pe=params["pe"], n=numerics["n"], runs=numerics["runs"],
-                              phi_targets=list(numerics["phi_targets"]), seed=seed,
-                              dt=numerics["dt"])
-        t = res.targets
+        res = compression_run(params["pe"], numerics["n"], numerics["runs"],
+                              list(numerics["phi_targets"]), seed=seed, dt=numerics["dt"],
+                              dt_initial=numerics["dt_initial"],
+                              phi_switch=numerics["phi_switch"],
+                              phi_start=numerics["phi_start"], window=numerics["window"],
+                              progress=False)
         out: dict[str, Any] = {"runs": int(numerics["runs"])}
-        for q in ("phi", "pressure", "pressure_err", "kappa_P", "kappa_P_err"):
-            out[q] = [float(v) for v in np.atleast_1d(np.asarray(getattr(t, q), dtype=float))]
+        for q in ("phi", "pressure", "pressure_err", "kappa_P", "kappa_P_err", "pi0",
+                  "runs_used"):
+            out[q] = [float(getattr(t, q)) for t in res.targets]
+        out["particle_steps"] = int(res.particle_steps)
+        out["particle_steps_per_s"] = float(res.particle_steps_per_s)
         return out
 
     def assemble(self, spec: SweepSpec, records: dict[str, dict | None]) -> dict[str, Any]:
@@ -871,17 +901,21 @@ class BDSource(SweepSource):
                                           self.model_version)) for c in range(chunks)]
             if any(r is None for r in recs):
                 continue
-            w = np.array([r["runs"] for r in recs], dtype=float)
+            w = np.array([r["runs_used"] for r in recs], dtype=float)     # (chunks, n_phi)
+            wsum = w.sum(0)
             for q in self.quantities:
-                m = np.array([r[q] for r in recs], dtype=float)          # (chunks, n_phi)
+                m = np.array([r[q] for r in recs], dtype=float)
                 se = np.array([r[q + "_err"] for r in recs], dtype=float)
-                vals[q][:, j] = (w[:, None] * m).sum(0) / w.sum()
-                errs[q][:, j] = np.sqrt((w[:, None] ** 2 * se ** 2).sum(0)) / w.sum()
-            valid[:, j] = np.all([np.isfinite(vals[q][:, j]) for q in self.quantities], axis=0)
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    vals[q][:, j] = (w * m).sum(0) / wsum
+                    errs[q][:, j] = np.sqrt((w ** 2 * se ** 2).sum(0)) / wsum
+            full = np.all(w == spec.numerics["runs_per_point"], axis=0)  # every run reached φ
+            valid[:, j] = full & np.all([np.isfinite(vals[q][:, j]) & np.isfinite(errs[q][:, j])
+                                         for q in self.quantities], axis=0)
         norm = ("pressure: Pi/(n k T); kappa_P: kappa^P/eta = (3/4) phi (Pi - Pi_0)/Pe "
-                "[thesis eq. 6.7], hard spheres without HI; Pe = (1/3)<e> b^2/(2D), "
-                "D = kT/(6 pi eta b), negative in compression; errors: standard errors over "
-                "realisations")
+                "[thesis eq. 6.7], Pi_0 Carnahan-Starling, hard spheres without HI; "
+                "Pe = (1/3)<e> b^2/(2D), D = kT/(6 pi eta b), negative in compression; "
+                "errors: standard errors over realisations")
         return {"axes": {"phi": phi, "pe": pe}, "values": vals, "errors": errs,
                 "valid": valid, "source": "bd", "normalization": norm}
 

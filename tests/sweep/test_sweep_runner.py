@@ -44,8 +44,8 @@ def test_spec_missing_keys_and_ranges(tmp_path):
                      base_dir=tmp_path)
     msg = str(exc.value)
     assert "output: missing required key" in msg
-    assert "grid.pe[0]: value 1.0 outside the allowed range [-1000000.0, 0.0)" in msg
-    assert "grid.phi[0]: value 0.7 outside the allowed range (0.0, 0.64)" in msg
+    assert "grid.pe[0]: value 1.0 outside the allowed range [-100000.0, -0.001]" in msg
+    assert "grid.phi[0]: value 0.7 outside the allowed range (0.0, 0.6]" in msg
     assert "numerics.runs_per_point: value 3 must divide numerics.runs = 10" in msg
 
 
