@@ -71,13 +71,15 @@ def refine(grid_n: int) -> int:
 
 @dataclass
 class HydroOnGrid:
-    """G, W, v′ on faces and W, Π on nodes (cached per grid and hydrodynamics)."""
+    """G, W, v′, XPxa_self on faces and W, Π, w = (1/ρ²)(ρ²v′)′ on nodes (cached)."""
 
     G_f: np.ndarray
     W_f: np.ndarray
     vp_f: np.ndarray
     W_n: np.ndarray
     Pi_n: np.ndarray
+    xself_f: np.ndarray
+    wdiv_n: np.ndarray
 
 
 _CACHE: dict = {}
@@ -89,10 +91,12 @@ def hydro_on_grid(grid: Grid, hyd: PairHydro) -> HydroOnGrid:
     if hit is not None:
         return hit
     pts = np.concatenate([grid.rho_f, grid.rho])
-    G, W, Pi = hyd.evaluate(pts)
+    d = hyd.evaluate_all(pts)
+    G, W, Pi = d["G"], d["W"], d["Pi"]
     nf = grid.rho_f.size
     out = HydroOnGrid(G_f=G[:nf], W_f=W[:nf], vp_f=grid.rho_f * (W[:nf] - 1.0),
-                      W_n=W[nf:], Pi_n=Pi[nf:])
+                      W_n=W[nf:], Pi_n=Pi[nf:], xself_f=d["XPxa_self"][:nf],
+                      wdiv_n=d["W_thesis"][nf:])
     if len(_CACHE) > 64:
         _CACHE.clear()
     _CACHE[key] = out
@@ -133,7 +137,7 @@ def far_gamma_steady(pe: float, r: float) -> float:
 
 
 def assemble(grid: Grid, h: HydroOnGrid, pe: float, gamma_far: complex | None,
-             dirichlet_far: bool = False):
+             dirichlet_far: bool = False, flux: str = "sg"):
     """Banded operator of K′ (without the λ term) and its constant part.
 
     Returns (lower, diag, upper, rhs) such that the finite-volume balance of CV i is
@@ -148,8 +152,14 @@ def assemble(grid: Grid, h: HydroOnGrid, pe: float, gamma_far: complex | None,
     V = pe * rfi * h.W_f[1:-1]
     P = V * hgt / G
     coef = rfi**2 * G / hgt
-    a = coef * bernoulli(P)        # multiplies f_{i+1}
-    c = coef * bernoulli(-P)       # multiplies f_i
+    if flux == "sg":
+        a = coef * bernoulli(P)        # multiplies f_{i+1}
+        c = coef * bernoulli(-P)       # multiplies f_i
+    elif flux == "central":            # second order, no numerical diffusion (transients)
+        a = coef * (1.0 - 0.5 * P)
+        c = coef * (1.0 + 0.5 * P)
+    else:
+        raise ValueError(f"flux must be 'sg' or 'central' (got {flux!r})")
     s = rfi**2 * h.vp_f[1:-1]      # K_{i+1/2} = a f_{i+1} - c f_i - s
     n = grid.n
     dtype = complex if np.iscomplexobj(gamma_far) else float

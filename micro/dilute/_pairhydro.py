@@ -7,7 +7,11 @@ The Smoluchowski operator needs only three scalar functions of s = r·b̂ (r sca
   (U₂ − U₁)·d = (Ė r/3) W(s); the thesis's disturbance velocity is v′ = ρ (W − 1) with ρ = r/b
   (so r + v′ = ρW and 2 + v′(2b̂) = 2W(2b̂));
 * Π(s), the pressure moment of a force-free sphere of the pair in expansion,
-  ∫_{S₁} p dS = ηa²Ė Π(s) (notes §6: Π = T11 + T12 + G (P11 − P12)²/(18π)).
+  ∫_{S₁} p dS = ηa²Ė Π(s) (notes §6: Π = T11 + T12 + G (P11 − P12)²/(18π)); in micro.hydro's
+  normalisation (4πa X^P = ∫p dS/(ηU), trace = η(8π/3)a³Ė[2 + T11Q + T12Q] for held spheres)
+  Π = −(8π/3)[T11Q + T12Q − (1/3) G (X11P − X12P)²] — the bracket is exactly the integrand
+  (T^Q_12 + T^Q_22)′ − ¼ b̂ (X^P_22 − X^P_21) v′ of eq. 2.38 (its 1/ξ and ln ξ singularities
+  cancel), so κᴱ below coincides with the thesis's κᴱ.
 
 Without hydrodynamic interactions G = W = 1, Π = 0 and the sphere radius is b (a = b).
 """
@@ -46,32 +50,41 @@ class PairHydro:
 
     def evaluate(self, rho: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Return (G, W, Π) at ρ (array)."""
+        d = self.evaluate_all(rho)
+        return d["G"], d["W"], d["Pi"]
+
+    def evaluate_all(self, rho: np.ndarray) -> dict[str, np.ndarray]:
+        """G, W, Π, the divergence density w = (1/ρ²)(ρ²v′)′ (``W_thesis``, eq. 3.35) and the
+        literal eq.-2.38 kernel ``XPxa_self`` = X11P x11a + X12P x12a at ρ."""
         rho = np.asarray(rho, dtype=float)
         if self.mode == "none":
             one = np.ones_like(rho)
-            return one, one.copy(), np.zeros_like(rho)
+            zero = np.zeros_like(rho)
+            return {"G": one, "W": one.copy(), "Pi": zero, "W_thesis": zero.copy(),
+                    "XPxa_self": zero.copy()}
         return _full_hydro(rho * self.bhat)
 
 
-def _full_hydro(s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _full_hydro(s: np.ndarray) -> dict[str, np.ndarray]:
     try:
         from micro.hydro import two_sphere_functions
     except ImportError as exc:  # pragma: no cover - depends on the parallel hydro work
         raise RuntimeError(
             "hydrodynamics='full' needs micro.hydro.two_sphere_functions, which is not "
-            "importable yet; use hydrodynamics='none'") from exc
-    fn = two_sphere_functions(s, derivatives=False)
+            "importable; use hydrodynamics='none'") from exc
+    try:
+        fn = two_sphere_functions(s)
+    except FileNotFoundError as exc:  # pragma: no cover - table not generated yet
+        raise RuntimeError(f"micro.hydro table missing: {exc}") from exc
     G = np.asarray(fn.G, dtype=float)
-    W = np.asarray(fn.W, dtype=float)
-    Pi = _expansion_pressure_moment(fn, G)
-    return G, W, Pi
-
-
-def _expansion_pressure_moment(fn, G):
-    for name in ("expansion_pressure", "pressure_moment_expansion", "Pi", "PI"):
-        if hasattr(fn, name):
-            return np.asarray(getattr(fn, name), dtype=float)
-    raise RuntimeError("micro.hydro result has no expansion pressure moment attribute")
+    dxp = np.asarray(fn.X11P, dtype=float) - np.asarray(fn.X12P, dtype=float)
+    tq = np.asarray(fn.T11Q, dtype=float) + np.asarray(fn.T12Q, dtype=float)
+    with np.errstate(invalid="ignore"):
+        bracket = tq - G * dxp * dxp / 3.0
+    Pi = -(8.0 * np.pi / 3.0) * bracket
+    return {"G": G, "W": np.asarray(fn.W, dtype=float), "Pi": Pi,
+            "W_thesis": np.asarray(fn.W_thesis, dtype=float),
+            "XPxa_self": np.asarray(fn.XPxa_self, dtype=float)}
 
 
 def pair_hydro(hydrodynamics: str, bhat: float | None) -> PairHydro:

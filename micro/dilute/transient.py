@@ -6,9 +6,14 @@ a stiff BDF/Radau integrator (scipy ``solve_ivp`` with the exact sparse tridiago
 
 * Compression (Pe < 0): f relaxes to the steady state of :func:`steady_compression`; in linear
   response without HI f(2, t) follows eq. 3.27.
-* Expansion (Pe > 0): no steady state; g(2, t) → 0, as e^{−4Pe²t} for Pe ≫ 1 (eq. A-15), and the
-  depleted region grows like e^{Pe t} (profiles collapse in ρ/e^{Pe t}, §2.3.1).  The far boundary
-  is then a Dirichlet f = 0 placed far beyond 2e^{Pe t_max}.
+* Expansion (Pe > 0): no steady state; g(2, t) → 0 and the depleted region grows like e^{Pe t}
+  (profiles collapse in ρ/e^{Pe t}, §2.3.1).  The far boundary is then a Dirichlet f = 0 placed
+  far beyond 2e^{Pe t_max}.  For Pe ≫ 1 the contact value is NOT e^{−4Pe²t} (eqs A-14/A-15 and
+  §2.3.1): A-14 uses U(a, b, x) ~ x^{−a}, valid only for |a| ≪ x, but the times of interest
+  (τ_A ~ 1/(4Pe)) need s ~ 4Pe ~ x₀.  The correct limit is the planar wall layer
+  g_T = g_yy − 2g_y, g_y = 2g at y = 0 (y = Pe(ρ − 2), T = Pe²t), whose exact solution is
+  g(2, t) = G(Pe²t), G(T) = (2T + 1) erfc(√T) − 2√(T/π) e^{−T} ~ e^{−T}/(√π T^{3/2})
+  (:func:`expansion_contact_large_pe`; the MOL solution at Pe = 100 agrees to O(1/Pe)).
 
 Appendix A (no HI, a = b, g = 1 + f_A, τ_A = |Pe| t, Laplace variable s conjugate to τ_A), derived
 again here and agreeing with the printed A-22 (compression); for expansion the printed Hermite-form
@@ -35,7 +40,23 @@ from micro.dilute._pairhydro import pair_hydro
 from micro.dilute.steady import default_eps
 
 __all__ = ["TransientResult", "transient_compression", "contact_laplace_nohi",
-           "transient_contact_nohi_laplace"]
+           "transient_contact_nohi_laplace", "expansion_contact_large_pe"]
+
+
+def expansion_contact_large_pe(t, pe: float) -> np.ndarray:
+    """g(2, t) in expansion for Pe ≫ 1 without HI: G(Pe²t) (relative error O(1/Pe)).
+
+    G(T) = e^{−T}[(2T + 1) erfcx(√T) − 2√(T/π)] (inverse Laplace transform of
+    (√(1+s) − 1)²/s², the planar wall layer), ~ e^{−T}/(√π T^{3/2}) as T → ∞; replaces the
+    thesis's e^{−4Pe²t} (eq. A-15), see the module docstring.
+    """
+    from scipy.special import erfcx
+
+    tt = np.asarray(t, dtype=float)
+    if pe <= 0 or np.any(tt < 0):
+        raise ValueError("pe must be > 0 and t >= 0 (expansion)")
+    T = pe * pe * tt
+    return np.exp(-T) * ((2 * T + 1) * erfcx(np.sqrt(T)) - 2 * np.sqrt(T / np.pi))
 
 
 @dataclass
@@ -134,7 +155,10 @@ def _mol(n_points, r_max, eps, hyd, pe, expansion, ts, method, rtol, atol):
     grid = make_grid(n_points, r_max, eps)
     h = hydro_on_grid(grid, hyd)
     gamma = far_gamma_steady(pe, r_max) if not expansion else -1.0 / r_max
-    lower, diag, upper, rhs = assemble(grid, h, pe, gamma)
+    # expansion: central fluxes — the exponentially fitted (upwind-like) flux adds a numerical
+    # diffusion ~Pe ρ²Δu/2 that does not decay in the co-moving variable ρ/e^{Pe t}
+    lower, diag, upper, rhs = assemble(grid, h, pe, gamma,
+                                       flux="central" if expansion else "sg")
     vol = grid.vol
     diag = diag + 3.0 * pe * vol
     n = grid.n
