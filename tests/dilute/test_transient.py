@@ -52,4 +52,4 @@ def test_expansion_contact_decay_and_collapse():
     prof = [np.interp(x, r.r / np.exp(pe * ti), gi) for ti, gi in zip(ts, g)]
     # g varies from 0.04 to 0.93 over this range; the collapse defect is discretisation-limited
     assert np.max(np.abs(prof[0] - prof[1])) < 0.01
-    assert np.all(r.g_contact < 1e-3)
+    assert r.g_contact[-1] < 1e-6 < r.g_contact[0] < 1e-2
