@@ -94,7 +94,7 @@ def hydro_on_grid(grid: Grid, hyd: PairHydro) -> HydroOnGrid:
     d = hyd.evaluate_all(pts)
     G, W, Pi = d["G"], d["W"], d["Pi"]
     nf = grid.rho_f.size
-    out = HydroOnGrid(G_f=G[:nf], W_f=W[:nf], vp_f=grid.rho_f * (W[:nf] - 1.0),
+    out = HydroOnGrid(G_f=G[:nf], W_f=W[:nf], vp_f=grid.rho_f * d["Wm1"][:nf],
                       W_n=W[nf:], Pi_n=Pi[nf:], xself_f=d["XPxa_self"][:nf],
                       wdiv_n=d["W_thesis"][nf:])
     if len(_CACHE) > 64:

@@ -60,8 +60,8 @@ class PairHydro:
         if self.mode == "none":
             one = np.ones_like(rho)
             zero = np.zeros_like(rho)
-            return {"G": one, "W": one.copy(), "Pi": zero, "W_thesis": zero.copy(),
-                    "XPxa_self": zero.copy()}
+            return {"G": one, "W": one.copy(), "Wm1": zero.copy(), "Pi": zero,
+                    "W_thesis": zero.copy(), "XPxa_self": zero.copy()}
         return _full_hydro(rho * self.bhat)
 
 
@@ -82,8 +82,19 @@ def _full_hydro(s: np.ndarray) -> dict[str, np.ndarray]:
     with np.errstate(invalid="ignore"):
         bracket = tq - G * dxp * dxp / 3.0
     Pi = -(8.0 * np.pi / 3.0) * bracket
-    return {"G": G, "W": np.asarray(fn.W, dtype=float), "Pi": Pi,
-            "W_thesis": np.asarray(fn.W_thesis, dtype=float),
+    W = np.asarray(fn.W, dtype=float)
+    wdiv = np.asarray(fn.W_thesis, dtype=float).copy()
+    # far field: W − 1 and W_thesis = 3(W − 1) + s W′ lose all digits to rounding of W ≈ 1
+    # (W − 1 = O(s⁻³) is what the flux ρ²v′ = ρ³(W − 1) needs).  For s ≥ 100 use the exact
+    # leading terms W − 1 = −2s⁻³ − 10s⁻⁶ (+O(s⁻⁷), rel. error 2e-9 at s = 100; coefficients
+    # from G and X^P far-field series, checked against micro.hydro at 20 ≤ s ≤ 200) and
+    # W_thesis = 30 s⁻⁶ (+O(s⁻⁷)).
+    wm1 = W - 1.0
+    far = s >= 100.0
+    sf = s[far]
+    wm1[far] = -2.0 / sf**3 - 10.0 / sf**6
+    wdiv[far] = 30.0 / sf**6
+    return {"G": G, "W": W, "Wm1": wm1, "Pi": Pi, "W_thesis": wdiv,
             "XPxa_self": np.asarray(fn.XPxa_self, dtype=float)}
 
 
