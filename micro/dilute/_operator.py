@@ -11,9 +11,10 @@ condition G f′ = 2W(1 + Pe f) (2 + v′ = 2W) is exactly K(2) = 8, for every P
 Grid: nodes uniform in u = ln(ρ − 2 + ε) between ln ε and ln(R − 2 + ε) (thesis eq. 3.52; the
 same stretching resolves the compression boundary layer of eq. 2.39 when ε ≲ 1/|Pe| and the
 lubrication layer when ε ≲ (b̂ − 1)).  Control volumes between mid-points in u; the flux through a
-face uses the Scharfetter–Gummel (exponentially fitted) form
-J = (G/h)[B(P) f_{i+1} − B(−P) f_i], B(P) = P/(eᴾ − 1), P = Pe ρ W h / G, which is exact for
-locally constant coefficients and stays monotone when the cell Péclet number is large.  The
+face is either central, J = (G/h)(f_{i+1} − f_i) − V(f_i + f_{i+1})/2 (second order; the
+default), or the Scharfetter–Gummel (exponentially fitted) form
+J = (G/h)[B(P) f_{i+1} − B(−P) f_i], B(P) = P/(eᴾ − 1), P = Pe ρ W h / G, exact for locally
+constant coefficients and monotone, but only first order where P is large and f is not small.  The
 source (ρ²v′)′ is integrated exactly (face values).  Far boundary: the flux through ρ = R is
 that of the exact no-HI far-field solution, f′/f = γ (steady: f ∝ ∫_ρ^∞ σ⁻² e^{Pe σ²/2} dσ;
 oscillatory: f ∝ e^{−√(iα) ρ}/ρ), so R only has to be large enough that G, W ≈ 1 there.

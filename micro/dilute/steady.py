@@ -127,9 +127,10 @@ def _check_pe(pe: float) -> float:
     return pe
 
 
-def _solve_on(grid: Grid, hyd: PairHydro, pe: float):
+def _solve_on(grid: Grid, hyd: PairHydro, pe: float, flux: str = "central"):
     h = hydro_on_grid(grid, hyd)
-    lower, diag, upper, rhs = assemble(grid, h, pe, far_gamma_steady(pe, grid.rho_f[-1]))
+    lower, diag, upper, rhs = assemble(grid, h, pe, far_gamma_steady(pe, grid.rho_f[-1]),
+                                       flux=flux)
     diag = diag + 3.0 * pe * grid.vol
     f = solve_tridiagonal(lower, diag, upper, rhs)
     return f, h
@@ -152,8 +153,8 @@ def _coefficients(grid: Grid, h, hyd: PairHydro, pe: float, f: np.ndarray) -> di
 def steady_compression(pe: float, bhat: float | None = None, hydrodynamics: str = "full",
                        n_points: int | None = None, r_max: float = 1e6,
                        eps: float | None = None, points_per_decade: float = 40.0,
-                       richardson: bool = True, keep_profile: bool = True
-                       ) -> SteadyCompressionResult:
+                       richardson: bool = True, keep_profile: bool = True,
+                       flux: str = "central") -> SteadyCompressionResult:
     """Solve the steady compression problem (eq. 2.27) and return f(2), κᴮ, κᴾ, κᴱ.
 
     Parameters
@@ -172,6 +173,12 @@ def steady_compression(pe: float, bhat: float | None = None, hydrodynamics: str 
         Stretching ε of u = ln(ρ − 2 + ε) (default :func:`default_eps`).
     richardson : bool
         Solve also on the nested grid with half the spacing and extrapolate (4th order).
+    flux : {"central", "sg"}
+        Face fluxes: second-order central (default) or exponentially fitted
+        Scharfetter–Gummel.  SG is monotone but only first order where the cell Péclet number
+        is large and f is not negligible — the 1/ρ outer region of the HI problem at large
+        |Pe| (measured: error halves per doubling); central converges at second order there and
+        shows no oscillation because the boundary layers are resolved.
 
     Returns
     -------
@@ -185,13 +192,13 @@ def steady_compression(pe: float, bhat: float | None = None, hydrodynamics: str 
     eps = default_eps(pe, hyd) if eps is None else float(eps)
     n = _default_points(eps, r_max, points_per_decade) if n_points is None else int(n_points)
     g1 = make_grid(n, r_max, eps)
-    f1, h1 = _solve_on(g1, hyd, pe)
+    f1, h1 = _solve_on(g1, hyd, pe, flux)
     c1 = _coefficients(g1, h1, hyd, pe, f1)
     grid, f = g1, f1
     err = {}
     if richardson:
         g2 = make_grid(refine(n), r_max, eps)
-        f2, h2 = _solve_on(g2, hyd, pe)
+        f2, h2 = _solve_on(g2, hyd, pe, flux)
         c2 = _coefficients(g2, h2, hyd, pe, f2)
         c = {k: (4.0 * c2[k] - c1[k]) / 3.0 for k in c1}
         err = {k: abs(c2[k] - c1[k]) / 3.0 for k in c1}
