@@ -1,0 +1,170 @@
+"""Generate the package tables (``micro/hydro/data/two_sphere_tables.npz``).
+
+Pipeline (``python scripts/make_hydro_tables.py`` or ``python -m micro hydro table --out F``):
+
+1. Solver samples: on panels covering u = ln(xi) in [ln XI_SOLVER_MIN, ln(S_MAX - 2)] the Lamb
+   solver (:mod:`micro.hydro._lamb`, pressure moments P, Q, T) and the exact bispherical series
+   (:mod:`micro.hydro._bispherical`, X^A) are evaluated at Chebyshev-Lobatto nodes.
+2. Lubrication fits: the fitted terms of the near-contact forms (:mod:`micro.hydro._basis`) are
+   least-squares fits to the solver samples with xi <= XI_FIT_MAX (exact 1/xi and ln terms).
+3. Table: the smooth basis functions g(u) and dg/du on a uniform u grid from ln(XI_TABLE_MIN)
+   to ln(S_MAX - 2), from the panel Chebyshev interpolants (solver range) or the lubrication
+   forms (below the solver range); evaluated by cubic Hermite interpolation.
+4. Far field (s > S_MAX): JO-recurrence series coefficients (float64, ORDER_FAR terms).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import math
+import os
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+from numpy.polynomial import chebyshev as C
+
+from . import _basis, _bispherical, _lamb, _recurrence
+
+XI_SOLVER_MIN = 1.5e-3
+XI_FIT_MAX = 0.03
+XI_TABLE_MIN = 1e-6
+S_MAX = 20.0
+ORDER_FAR = 60
+TABLE_FORMAT = 1
+DEFAULT_PATH = Path(__file__).parent / "data" / "two_sphere_tables.npz"
+
+
+def panels(n_panels: int = 10, degree: int = 12) -> tuple[np.ndarray, np.ndarray]:
+    """Panel edges in u and Chebyshev-Lobatto nodes (n_panels, degree+1)."""
+    edges = np.linspace(math.log(XI_SOLVER_MIN), math.log(S_MAX - 2.0), n_panels + 1)
+    k = np.arange(degree + 1)
+    x = np.cos(np.pi * k / degree)[::-1]  # -1 .. 1
+    mid = 0.5 * (edges[1:] + edges[:-1])
+    half = 0.5 * (edges[1:] - edges[:-1])
+    return edges, mid[:, None] + half[:, None] * x[None, :]
+
+
+def raw_values(s: float) -> dict[str, float]:
+    """Raw two-sphere values at s: X^A from the bispherical series, P, Q, T from the solver."""
+    out = _lamb.solve_axisymmetric(s)
+    x11, x12 = _bispherical.xa_bispherical_scalar(s)
+    out["X11A_lamb"], out["X12A_lamb"] = out["X11A"], out["X12A"]
+    out["X11A"], out["X12A"] = x11, x12
+    return out
+
+
+def _git_rev() -> str | None:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
+                              cwd=Path(__file__).parent, timeout=10).stdout.strip() or None
+    except Exception:  # noqa: BLE001 - provenance is best effort
+        return None
+
+
+SAMPLE_KEYS = ("X11A", "X12A", "P11", "P12", "Q11", "Q12", "T11", "T12", "X11A_lamb",
+               "X12A_lamb", "XG11", "XG12", "FE11", "FE21", "N")
+
+
+def generate(out: str | os.PathLike = DEFAULT_PATH, n_panels: int = 10, degree: int = 12,
+             h: float = 0.005, progress: bool | None = None,
+             reuse: str | os.PathLike | None = None) -> dict:
+    """Compute and write the table file atomically; returns its metadata dict.
+
+    ``reuse``: take the solver samples from an existing table file with the same panels
+    (skips the expensive step; used to re-grid).
+    """
+    from tqdm import tqdm
+
+    t0 = time.time()
+    edges, nodes = panels(n_panels, degree)
+    u_all = np.unique(nodes.ravel())
+    samples = {k: np.empty(u_all.size) for k in SAMPLE_KEYS}
+    if reuse is not None:
+        with np.load(reuse) as z:
+            if z["sample_u"].shape != u_all.shape or not np.allclose(z["sample_u"], u_all):
+                raise ValueError(f"reuse={reuse!s}: its samples do not match the panels")
+            for k in SAMPLE_KEYS:
+                samples[k][:] = z[f"sample_{k}"]
+    else:
+        # cheap (far) points first so that progress is informative
+        order = np.argsort(-u_all)
+        for i in tqdm(order, desc="two-sphere solver", disable=None if progress is None
+                      else not progress):
+            r = raw_values(2.0 + math.exp(u_all[i]))
+            for k in SAMPLE_KEYS:
+                samples[k][i] = r[k]
+    xi_s = np.exp(u_all)
+    g = _basis.basis_from_raw(xi_s, samples)
+    wn = _basis.wn_from_basis(xi_s, g[0], g[2])
+    g = np.vstack([g, wn])
+    # lubrication fits
+    sel = xi_s <= XI_FIT_MAX
+    lub = np.zeros((_basis.NB, _basis.NFIT))
+    for b, name in enumerate(_basis.NAMES[:-1]):
+        lub[b] = _basis.fit_lubrication(name, xi_s[sel], g[b][sel])
+    # Chebyshev interpolants per panel
+    cheb = np.empty((n_panels, _basis.NB, degree + 1))
+    for p in range(n_panels):
+        idx = np.searchsorted(u_all, nodes[p])
+        x = (nodes[p] - nodes[p].mean()) / (0.5 * (edges[p + 1] - edges[p]))
+        for b in range(_basis.NB):
+            cheb[p, b] = C.chebfit(x, g[b, idx], degree)
+    # uniform table
+    u_min, u_max = math.log(XI_TABLE_MIN), math.log(S_MAX - 2.0)
+    n = int(math.ceil((u_max - u_min) / h)) + 1
+    hh = (u_max - u_min) / (n - 1)
+    ug = u_min + hh * np.arange(n)
+    vals = np.empty((_basis.NB, n))
+    ders = np.empty((_basis.NB, n))
+    low = ug < edges[0]
+    xl = np.exp(ug[low])
+    lv = np.empty((_basis.NB, low.sum()))
+    ld = np.empty_like(lv)
+    for b, name in enumerate(_basis.NAMES[:-1]):
+        lv[b], ld[b] = _basis.lub_eval(name, lub[b], xl)
+    # Wn and its u-derivative from Xm, Pm lubrication forms
+    s_l = 2.0 + xl
+    R = lv[2] / (3 * math.pi * s_l * lv[0])
+    Ru = R * (ld[2] / lv[2] - ld[0] / lv[0] - xl / s_l)
+    lv[8] = (1 - R) * (1 + xl) / xl
+    ld[8] = -Ru * (1 + xl) / xl - (1 - R) / xl
+    vals[:, low] = lv
+    ders[:, low] = ld
+    pidx = np.clip(np.searchsorted(edges, ug[~low], side="right") - 1, 0, n_panels - 1)
+    for p in range(n_panels):
+        m = np.zeros(n, bool)
+        m[np.flatnonzero(~low)[pidx == p]] = True
+        half = 0.5 * (edges[p + 1] - edges[p])
+        x = (ug[m] - 0.5 * (edges[p + 1] + edges[p])) / half
+        for b in range(_basis.NB):
+            vals[b, m] = C.chebval(x, cheb[p, b])
+            ders[b, m] = C.chebval(x, C.chebder(cheb[p, b])) / half
+    far = {f: np.asarray(_recurrence.coefficients(f, ORDER_FAR)) for f in "AME"}
+    fxa = np.asarray(_recurrence.xa_coefficients(ORDER_FAR))
+    meta = {
+        "format": TABLE_FORMAT,
+        "created_utc": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        "git_rev": _git_rev(),
+        "xi_solver_min": XI_SOLVER_MIN, "xi_fit_max": XI_FIT_MAX, "xi_table_min": XI_TABLE_MIN,
+        "s_max": S_MAX, "order_far": ORDER_FAR, "n_panels": n_panels, "degree": degree,
+        "h": hh, "n": n, "basis": list(_basis.NAMES),
+        "solver": "Lamb two-sphere solver, N = ceil(32/sqrt(2 xi) + 8), Q = 3N+16 nodes, "
+                  "longdouble residual refinement; X^A from exact bispherical series",
+        "wall_s": round(time.time() - t0, 1),
+    }
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=out.parent, suffix=".npz.tmp")
+    os.close(fd)
+    with open(tmp, "wb") as fh:
+        np.savez_compressed(
+            fh, u0=u_min, h=hh, vals=vals, ders=ders, lub=lub, s_max=S_MAX,
+            xi_min=XI_TABLE_MIN, far_A=far["A"], far_M=far["M"], far_E=far["E"], far_xa=fxa,
+            edges=edges, cheb=cheb, sample_u=u_all,
+            **{f"sample_{k}": v for k, v in samples.items()}, meta=json.dumps(meta))
+    os.replace(tmp, out)
+    return meta

@@ -1,0 +1,295 @@
+"""Numba evaluation kernel of the two-sphere tables, and its plain-NumPy reference.
+
+Both take xi = s - 2 (float64 array, all > 0, validated by the caller) and the arrays of a loaded
+table
+(:class:`micro.hydro._table.Table`) and return ``(vals, ders)`` of shape (NOUT, n): the functions
+listed in :data:`OUT_NAMES` and their derivatives d/ds (NaN for ``W_thesis``).  Three regions:
+lubrication forms for xi < xi_min, cubic Hermite interpolation in u = ln(xi) of the basis
+functions of :mod:`micro.hydro._basis` for xi_min <= xi <= s_max - 2, and the far-field
+Jeffrey-Onishi series for s > s_max.  Normalisations are documented in :mod:`micro.hydro`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+OUT_NAMES = ("G", "x11a", "x12a", "X11A", "X12A", "X11P", "X12P", "X11Q", "X12Q", "T11Q",
+             "T12Q", "W", "brownian_pressure", "W_thesis", "XPxa_self", "XPxa_cross")
+NOUT = len(OUT_NAMES)
+PI = math.pi
+_G1 = np.array([0.5, 0.0, 3 * PI, 0.0, -3 * PI, 0.0, -PI, 0.0])
+_G2 = np.array([9.0 / 20.0, 0.0, -9 * PI / 5, 0.0, 9 * PI / 5, 0.0, 21 * PI / 10, 0.0])
+_SING = np.array([True, False, True, False, True, False, True, False])
+
+
+@njit(cache=True, inline="always")
+def _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, Td, dTd,
+              W, dW, PdG, dPdG, vals, ders, j):
+    """Physical outputs and d/ds from the raw sums/differences (see module docstring)."""
+    G = 1.0 / Xd
+    dG = -dXd / (Xd * Xd)
+    xs = 1.0 / Xs
+    dxs = -dXs / (Xs * Xs)
+    f4 = 1.0 / (4.0 * PI)
+    f8 = 1.0 / (8.0 * PI)
+    t8 = 3.0 / (8.0 * PI)
+    vals[0, j] = G
+    ders[0, j] = dG
+    vals[1, j] = 0.5 * (xs + G)
+    ders[1, j] = 0.5 * (dxs + dG)
+    vals[2, j] = 0.5 * (xs - G)
+    ders[2, j] = 0.5 * (dxs - dG)
+    vals[3, j] = 0.5 * (Xs + Xd)
+    ders[3, j] = 0.5 * (dXs + dXd)
+    vals[4, j] = 0.5 * (Xs - Xd)
+    ders[4, j] = 0.5 * (dXs - dXd)
+    vals[5, j] = 0.5 * (Ps + Pd) * f4
+    ders[5, j] = 0.5 * (dPs + dPd) * f4
+    vals[6, j] = 0.5 * (Ps - Pd) * f4
+    ders[6, j] = 0.5 * (dPs - dPd) * f4
+    vals[7, j] = -0.5 * (Qs + Qd) * f8
+    ders[7, j] = -0.5 * (dQs + dQd) * f8
+    vals[8, j] = -0.5 * (Qs - Qd) * f8
+    ders[8, j] = -0.5 * (dQs - dQd) * f8
+    vals[9, j] = -0.5 * (Ts + Td) * t8
+    ders[9, j] = -0.5 * (dTs + dTd) * t8
+    vals[10, j] = -0.5 * (Ts - Td) * t8
+    ders[10, j] = -0.5 * (dTs - dTd) * t8
+    vals[11, j] = W
+    ders[11, j] = dW
+    vals[12, j] = 0.5 * s * (1.0 - W)
+    ders[12, j] = 0.5 * (1.0 - W) - 0.5 * s * dW
+    vals[13, j] = 3.0 * (W - 1.0) + s * dW
+    ders[13, j] = np.nan
+    # X^P x^a combinations without cancellation: self = (Ps' xs + Pd' G)/2, cross = (...-...)/2
+    # (PdG = (P11 - P12) G and its derivative come from the caller: d/ds of the product
+    # cancels at O(1/xi) near contact and is evaluated from the smooth basis instead)
+    vals[14, j] = 0.5 * (Ps * xs + PdG) * f4
+    ders[14, j] = 0.5 * (dPs * xs + Ps * dxs + dPdG) * f4
+    vals[15, j] = 0.5 * (Ps * xs - PdG) * f4
+    ders[15, j] = 0.5 * (dPs * xs + Ps * dxs - dPdG) * f4
+
+
+@njit(cache=True, inline="always")
+def _series(x, c, sign):
+    """sum_j sign^j c_j x^j and its x-derivative (Horner)."""
+    n = c.size
+    v = 0.0
+    dv = 0.0
+    for jj in range(n - 1, -1, -1):
+        cj = c[jj] * (sign**jj)
+        dv = dv * x + v
+        v = v * x + cj
+    return v, dv
+
+
+@njit(cache=True)
+def _lub_basis(xi, lub, g, gu):
+    L = -math.log(xi)
+    for b in range(8):
+        c = lub[b]
+        if _SING[b]:
+            v = (_G1[b] + _G2[b] * xi * L + c[0] * xi + c[1] * xi * xi * L + c[2] * xi * xi
+                 + c[3] * xi**3 * L * L + c[4] * xi**3 * L)
+            dv = (_G2[b] * xi * (L - 1.0) + c[0] * xi + c[1] * xi * xi * (2 * L - 1.0)
+                  + 2 * c[2] * xi * xi + c[3] * xi**3 * (3 * L * L - 2 * L)
+                  + c[4] * xi**3 * (3 * L - 1.0))
+        else:
+            v = (c[0] + c[1] * xi * L + c[2] * xi + c[3] * xi * xi * L * L
+                 + c[4] * xi * xi * L + c[5] * xi * xi)
+            dv = (c[1] * xi * (L - 1.0) + c[2] * xi + c[3] * xi * xi * (2 * L * L - 2 * L)
+                  + c[4] * xi * xi * (2 * L - 1.0) + 2 * c[5] * xi * xi)
+        g[b] = v
+        gu[b] = dv
+    s = 2.0 + xi
+    R = g[2] / (3.0 * PI * s * g[0])
+    Ru = R * (gu[2] / g[2] - gu[0] / g[0] - xi / s)
+    g[8] = (1.0 - R) * (1.0 + xi) / xi
+    gu[8] = -Ru * (1.0 + xi) / xi - (1.0 - R) / xi
+
+
+@njit(cache=True)
+def eval_kernel(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, farxa):
+    n = xi_arr.size
+    nb = tv.shape[0]
+    ntab = tv.shape[1]
+    vals = np.empty((NOUT, n))
+    ders = np.empty((NOUT, n))
+    g = np.empty(nb)
+    gu = np.empty(nb)
+    for j in range(n):
+        xi = xi_arr[j]
+        s = 2.0 + xi
+        if s > s_max:
+            x = 1.0 / s
+            v, dv = _series(0.5 * x, farxa, 1.0)
+            Xd, dXd = v, -0.5 * dv * x * x
+            v, dv = _series(0.5 * x, farxa, -1.0)
+            Xs, dXs = v, -0.5 * dv * x * x
+            v, dv = _series(x, farA, 1.0)
+            Pd, dPd = 6 * PI * v, -6 * PI * dv * x * x
+            v, dv = _series(x, farA, -1.0)
+            Ps, dPs = -6 * PI * v, 6 * PI * dv * x * x
+            v, dv = _series(x, farM, 1.0)
+            Qs, dQs = -20 * PI * v, 20 * PI * dv * x * x
+            v, dv = _series(x, farM, -1.0)
+            Qd, dQd = -20 * PI * v, 20 * PI * dv * x * x
+            v, dv = _series(x, farE, 1.0)
+            Ts, dTs = 8 * PI / 3 * v, -8 * PI / 3 * dv * x * x
+            v, dv = _series(x, farE, -1.0)
+            Td, dTd = 8 * PI / 3 * v, -8 * PI / 3 * dv * x * x
+            # W = 1 - Pd / (3 pi s Xd)
+            q = Pd / (3 * PI * s * Xd)
+            W = 1.0 - q
+            dW = -q * (dPd / Pd - dXd / Xd - 1.0 / s)
+            PdG = Pd / Xd
+            dPdG = PdG * (dPd / Pd - dXd / Xd)
+        else:
+            if xi < xi_min:
+                _lub_basis(xi, lub, g, gu)
+            else:
+                t = (math.log(xi) - u0) / h
+                i = int(math.floor(t))
+                if i < 0:
+                    i = 0
+                if i > ntab - 2:
+                    i = ntab - 2
+                tau = t - i
+                t2 = tau * tau
+                t3 = t2 * tau
+                h00 = 2 * t3 - 3 * t2 + 1
+                h10 = (t3 - 2 * t2 + tau) * h
+                h01 = -2 * t3 + 3 * t2
+                h11 = (t3 - t2) * h
+                d00 = (6 * t2 - 6 * tau) / h
+                d10 = 3 * t2 - 4 * tau + 1
+                d01 = (-6 * t2 + 6 * tau) / h
+                d11 = 3 * t2 - 2 * tau
+                for b in range(nb):
+                    a0 = tv[b, i]
+                    a1 = tv[b, i + 1]
+                    b0 = td[b, i]
+                    b1 = td[b, i + 1]
+                    g[b] = h00 * a0 + h10 * b0 + h01 * a1 + h11 * b1
+                    gu[b] = d00 * a0 + d10 * b0 + d01 * a1 + d11 * b1
+            ixi = 1.0 / xi
+            Xd, dXd = g[0] * ixi, (gu[0] - g[0]) * ixi * ixi
+            Xs, dXs = g[1], gu[1] * ixi
+            Pd, dPd = g[2] * ixi, (gu[2] - g[2]) * ixi * ixi
+            Ps, dPs = g[3], gu[3] * ixi
+            Qs, dQs = g[4] * ixi, (gu[4] - g[4]) * ixi * ixi
+            Qd, dQd = g[5], gu[5] * ixi
+            Ts, dTs = g[6] * ixi, (gu[6] - g[6]) * ixi * ixi
+            Td, dTd = g[7], gu[7] * ixi
+            W = g[8] * xi / (1.0 + xi)
+            dW = gu[8] / (1.0 + xi) + g[8] / ((1.0 + xi) * (1.0 + xi))
+            PdG = g[2] / g[0]
+            dPdG = PdG * (gu[2] / g[2] - gu[0] / g[0]) * ixi
+        _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, Td, dTd,
+                  W, dW, PdG, dPdG, vals, ders, j)
+    return vals, ders
+
+
+# ----------------------------------------------------------------------------------------
+# NumPy reference (same algorithm, vectorised; used by the tests to check the numba kernel)
+
+
+def _series_np(x, c, sign):
+    j = np.arange(c.size)
+    cj = c * sign**j
+    v = np.polynomial.polynomial.polyval(x, cj)
+    dv = np.polynomial.polynomial.polyval(x, (cj * j)[1:])
+    return v, dv
+
+
+def eval_reference(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, farxa):
+    from . import _basis
+
+    xi = np.asarray(xi_arr, dtype=float)
+    s = 2.0 + xi
+    n = s.size
+    nb = tv.shape[0]
+    g = np.full((nb, n), np.nan)
+    gu = np.full((nb, n), np.nan)
+    low = xi < xi_min
+    far = s > s_max
+    mid = ~low & ~far
+    if low.any():
+        xl = xi[low]
+        for b, name in enumerate(_basis.NAMES[:-1]):
+            g[b, low], gu[b, low] = _basis.lub_eval(name, lub[b], xl)
+        sl = 2.0 + xl
+        R = g[2, low] / (3 * PI * sl * g[0, low])
+        Ru = R * (gu[2, low] / g[2, low] - gu[0, low] / g[0, low] - xl / sl)
+        g[8, low] = (1 - R) * (1 + xl) / xl
+        gu[8, low] = -Ru * (1 + xl) / xl - (1 - R) / xl
+    if mid.any():
+        t = (np.log(xi[mid]) - u0) / h
+        i = np.clip(np.floor(t).astype(int), 0, tv.shape[1] - 2)
+        tau = t - i
+        h00 = 2 * tau**3 - 3 * tau**2 + 1
+        h10 = (tau**3 - 2 * tau**2 + tau) * h
+        h01 = -2 * tau**3 + 3 * tau**2
+        h11 = (tau**3 - tau**2) * h
+        g[:, mid] = h00 * tv[:, i] + h10 * td[:, i] + h01 * tv[:, i + 1] + h11 * td[:, i + 1]
+        gu[:, mid] = ((6 * tau**2 - 6 * tau) / h * tv[:, i] + (3 * tau**2 - 4 * tau + 1)
+                      * td[:, i] + (-6 * tau**2 + 6 * tau) / h * tv[:, i + 1]
+                      + (3 * tau**2 - 2 * tau) * td[:, i + 1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ixi = 1.0 / xi
+        raw = {
+            "Xd": (g[0] * ixi, (gu[0] - g[0]) * ixi**2), "Xs": (g[1], gu[1] * ixi),
+            "Pd": (g[2] * ixi, (gu[2] - g[2]) * ixi**2), "Ps": (g[3], gu[3] * ixi),
+            "Qs": (g[4] * ixi, (gu[4] - g[4]) * ixi**2), "Qd": (g[5], gu[5] * ixi),
+            "Ts": (g[6] * ixi, (gu[6] - g[6]) * ixi**2), "Td": (g[7], gu[7] * ixi),
+            "W": (g[8] * xi / (1 + xi), gu[8] / (1 + xi) + g[8] / (1 + xi) ** 2),
+        }
+        pdg = g[2] / g[0]
+        raw["PdG"] = (pdg, pdg * (gu[2] / g[2] - gu[0] / g[0]) * ixi)
+    raw = {k: (np.array(v[0]), np.array(v[1])) for k, v in raw.items()}
+    if far.any():
+        x = 1.0 / s[far]
+        x2 = x * x
+        for key, c, half, sgn, pref in (("Xd", farxa, True, 1.0, 1.0),
+                                        ("Xs", farxa, True, -1.0, 1.0),
+                                        ("Pd", farA, False, 1.0, 6 * PI),
+                                        ("Ps", farA, False, -1.0, -6 * PI),
+                                        ("Qs", farM, False, 1.0, -20 * PI),
+                                        ("Qd", farM, False, -1.0, -20 * PI),
+                                        ("Ts", farE, False, 1.0, 8 * PI / 3),
+                                        ("Td", farE, False, -1.0, 8 * PI / 3)):
+            xx = 0.5 * x if half else x
+            v, dv = _series_np(xx, c, sgn)
+            raw[key][0][far] = pref * v
+            raw[key][1][far] = -pref * dv * x2 * (0.5 if half else 1.0)
+        Pd, dPd = raw["Pd"][0][far], raw["Pd"][1][far]
+        Xd, dXd = raw["Xd"][0][far], raw["Xd"][1][far]
+        q = Pd / (3 * PI * s[far] * Xd)
+        raw["W"][0][far] = 1 - q
+        raw["W"][1][far] = -q * (dPd / Pd - dXd / Xd - 1 / s[far])
+        raw["PdG"][0][far] = Pd / Xd
+        raw["PdG"][1][far] = Pd / Xd * (dPd / Pd - dXd / Xd)
+    (Xd, dXd), (Xs, dXs) = raw["Xd"], raw["Xs"]
+    (Pd, dPd), (Ps, dPs) = raw["Pd"], raw["Ps"]
+    (Qs, dQs), (Qd, dQd) = raw["Qs"], raw["Qd"]
+    (Ts, dTs), (Td, dTd) = raw["Ts"], raw["Td"]
+    W, dW = raw["W"]
+    G, dG = 1 / Xd, -dXd / Xd**2
+    xs, dxs = 1 / Xs, -dXs / Xs**2
+    f4, f8, t8 = 1 / (4 * PI), 1 / (8 * PI), 3 / (8 * PI)
+    PdG, dPdG = raw["PdG"]
+    vals = np.array([G, (xs + G) / 2, (xs - G) / 2, (Xs + Xd) / 2, (Xs - Xd) / 2,
+                     (Ps + Pd) / 2 * f4, (Ps - Pd) / 2 * f4, -(Qs + Qd) / 2 * f8,
+                     -(Qs - Qd) / 2 * f8, -(Ts + Td) / 2 * t8, -(Ts - Td) / 2 * t8, W,
+                     s / 2 * (1 - W), 3 * (W - 1) + s * dW, (Ps * xs + PdG) / 2 * f4,
+                     (Ps * xs - PdG) / 2 * f4])
+    ders = np.array([dG, (dxs + dG) / 2, (dxs - dG) / 2, (dXs + dXd) / 2, (dXs - dXd) / 2,
+                     (dPs + dPd) / 2 * f4, (dPs - dPd) / 2 * f4, -(dQs + dQd) / 2 * f8,
+                     -(dQs - dQd) / 2 * f8, -(dTs + dTd) / 2 * t8, -(dTs - dTd) / 2 * t8, dW,
+                     (1 - W) / 2 - s / 2 * dW, np.full(n, np.nan),
+                     (dPs * xs + Ps * dxs + dPdG) / 2 * f4,
+                     (dPs * xs + Ps * dxs - dPdG) / 2 * f4])
+    return vals, ders

@@ -1,0 +1,56 @@
+"""Loading of the packaged two-sphere tables (written by :mod:`micro.hydro._generate`)."""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+DEFAULT_PATH = Path(__file__).parent / "data" / "two_sphere_tables.npz"
+
+
+@dataclass(frozen=True)
+class Table:
+    """Arrays of a table file (see :mod:`micro.hydro._generate` for their meaning)."""
+
+    path: str
+    u0: float
+    h: float
+    vals: np.ndarray
+    ders: np.ndarray
+    lub: np.ndarray
+    s_max: float
+    xi_min: float
+    far_A: np.ndarray
+    far_M: np.ndarray
+    far_E: np.ndarray
+    far_xa: np.ndarray
+    meta: dict
+
+    def kernel_args(self) -> tuple:
+        return (self.u0, self.h, self.vals, self.ders, self.lub, self.s_max, self.xi_min,
+                self.far_A, self.far_M, self.far_E, self.far_xa)
+
+
+@lru_cache(maxsize=4)
+def load_table(path: str | os.PathLike | None = None) -> Table:
+    """Load (and cache) a table file; default: the packaged ``data/two_sphere_tables.npz``."""
+    p = Path(path) if path is not None else DEFAULT_PATH
+    if not p.exists():
+        raise FileNotFoundError(
+            f"two-sphere table {p} not found; generate it with "
+            "`python scripts/make_hydro_tables.py` or `python -m micro hydro table --out FILE`")
+    with np.load(p, allow_pickle=False) as z:
+        def arr(k):
+            a = np.ascontiguousarray(z[k], dtype=float)
+            a.setflags(write=False)
+            return a
+
+        return Table(path=str(p), u0=float(z["u0"]), h=float(z["h"]), vals=arr("vals"),
+                     ders=arr("ders"), lub=arr("lub"), s_max=float(z["s_max"]),
+                     xi_min=float(z["xi_min"]), far_A=arr("far_A"), far_M=arr("far_M"),
+                     far_E=arr("far_E"), far_xa=arr("far_xa"), meta=json.loads(str(z["meta"])))
