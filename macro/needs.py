@@ -39,7 +39,6 @@ from __future__ import annotations
 import argparse
 import copy
 import json
-import math
 import os
 import sys
 import time
@@ -55,21 +54,26 @@ PHI_CAP = {"dilute": 0.635, "bd": 0.6}
 
 #: Fidelity presets: grid sizes and numerical settings per source.
 FIDELITY: dict[str, dict[str, dict[str, Any]]] = {
+    # dilute points cost ~1 ms each: grids are dense, the solver chooses its radial grid
     "dilute": {
-        "low": {"n_phi": 6, "n_pe": 7, "pe_floor": 1e-3,
-                "numerics": {"hydrodynamics": "none", "n_points": 200, "r_max": 50.0}},
-        "medium": {"n_phi": 10, "n_pe": 13, "pe_floor": 1e-4,
-                   "numerics": {"hydrodynamics": "none", "n_points": 400, "r_max": 100.0}},
-        "high": {"n_phi": 16, "n_pe": 21, "pe_floor": 1e-5,
-                 "numerics": {"hydrodynamics": "none", "n_points": 800, "r_max": 200.0}},
+        "low": {"n_phi": 12, "n_pe": 10, "pe_floor": 1e-3,
+                "numerics": {"hydrodynamics": "none", "r_max": 1000.0,
+                             "points_per_decade": 20, "richardson": True}},
+        "medium": {"n_phi": 20, "n_pe": 16, "pe_floor": 1e-4,
+                   "numerics": {"hydrodynamics": "none", "r_max": 1e4,
+                                "points_per_decade": 40, "richardson": True}},
+        "high": {"n_phi": 32, "n_pe": 25, "pe_floor": 1e-5,
+                 "numerics": {"hydrodynamics": "none", "r_max": 1e5,
+                              "points_per_decade": 80, "richardson": True}},
     },
+    # BD: cost per realisation ~ N x steps; see docs/sweep.md for measured rates
     "bd": {
-        "low": {"n_phi": 5, "n_pe": 5, "pe_floor": 0.1,
-                "numerics": {"n": 100, "dt": 1e-3, "runs": 10, "runs_per_point": 5}},
-        "medium": {"n_phi": 8, "n_pe": 7, "pe_floor": 0.1,
-                   "numerics": {"n": 500, "dt": 5e-4, "runs": 50, "runs_per_point": 10}},
-        "high": {"n_phi": 10, "n_pe": 9, "pe_floor": 0.1,
-                 "numerics": {"n": 1000, "dt": 2e-4, "runs": 200, "runs_per_point": 20}},
+        "low": {"n_phi": 5, "n_pe": 4, "pe_floor": 1e-2,
+                "numerics": {"n": 100, "runs": 8, "runs_per_point": 4}},
+        "medium": {"n_phi": 8, "n_pe": 6, "pe_floor": 1e-2,
+                   "numerics": {"n": 500, "runs": 40, "runs_per_point": 10}},
+        "high": {"n_phi": 10, "n_pe": 8, "pe_floor": 1e-2,
+                 "numerics": {"n": 1000, "runs": 200, "runs_per_point": 20}},
     },
 }
 
@@ -175,33 +179,69 @@ def _r12(x: float) -> float:
     return float(f"{x:.12g}")
 
 
-def phi_nodes(lo: float, hi: float, n: int) -> list[float]:
-    """``n`` nodes on [lo, hi], uniform in s = −ln(1 − φ/0.64); both ends included."""
+#: Volume fractions where the scaled closures are not smooth, made grid nodes when inside the
+#: region: D̂_NH switches at 0.3 (thesis eq. 6.10, a kink in κ), g₀ leaves Carnahan–Starling at
+#: 0.55 (C¹ only, closures.models.contact_value).
+PHI_BREAKPOINTS = (0.3, 0.55)
+
+
+def phi_nodes(lo: float, hi: float, n: int,
+              breakpoints: tuple[float, ...] = PHI_BREAKPOINTS) -> list[float]:
+    """About ``n`` nodes on [lo, hi], uniform in s = −ln(1 − φ/0.64); both ends included.
+
+    Each breakpoint inside (lo, hi) becomes a node (replacing the nearest node if that lies
+    within a quarter spacing in s), so the interpolant never straddles a kink.
+    """
     if n < 2:
         raise ValueError(f"n={n} phi nodes; allowed range [2, inf)")
-    s = np.linspace(-math.log1p(-lo / PHI_RCP), -math.log1p(-hi / PHI_RCP), n)
+
+    def s_of(p):
+        return -np.log1p(-np.asarray(p, float) / PHI_RCP)
+
+    s = np.linspace(s_of(lo), s_of(hi), n)
+    h = s[1] - s[0]
+    for bp in breakpoints:
+        if lo < bp < hi:
+            sb = float(s_of(bp))
+            near = np.abs(s - sb) < 0.25 * h
+            near[0] = near[-1] = False
+            s = np.sort(np.concatenate([s[~near], [sb]]))
     nodes = PHI_RCP * -np.expm1(-s)
     nodes[0], nodes[-1] = lo, hi
-    return [_r12(x) for x in nodes]
+    out = [_r12(x) for x in nodes]
+    for bp in breakpoints:
+        if lo < bp < hi:
+            out[int(np.argmin(np.abs(np.asarray(out) - bp)))] = bp
+    return out
 
 
 def pe_nodes(lo: float, hi: float, n: int, pe_floor: float) -> list[float]:
     """``n`` Pe nodes on [lo, hi] ⊂ (−∞, 0]: log-spaced in |Pe|, plus 0 when hi == 0.
 
-    With hi == 0 the negative nodes run from lo to −min(pe_floor, |lo|/10).
+    With hi == 0 the negative nodes run from lo to −|lo|·pe_floor (``pe_floor`` is relative
+    to the largest |Pe|: the dilute curve approaches its Pe = 0 value as √|Pe|).
     """
     if not lo < hi <= 0.0:
         raise ValueError(f"pe range [{lo}, {hi}] must satisfy lo < hi <= 0")
     if n < 2:
         raise ValueError(f"n={n} pe nodes; allowed range [2, inf)")
     if hi == 0.0:
-        floor = min(pe_floor, abs(lo) / 10.0)
-        neg = -np.geomspace(abs(lo), floor, n - 1)
+        if not 0.0 < pe_floor < 1.0:
+            raise ValueError(f"pe_floor={pe_floor} outside the allowed range (0, 1)")
+        neg = -np.geomspace(abs(lo), abs(lo) * pe_floor, n - 1)
         nodes = [*neg, 0.0]
     else:
         nodes = list(-np.geomspace(abs(lo), abs(hi), n))
         nodes[0], nodes[-1] = lo, hi
     return [_r12(x) for x in nodes]
+
+
+def _outside(grid: Mapping[str, Any], visited: Any) -> np.ndarray:
+    v = np.asarray(visited, dtype=float)
+    v = v[v[:, 1] <= 0.0]
+    phi, pe = np.asarray(grid["phi"], float), np.asarray(grid["pe"], float)
+    return ((v[:, 0] < phi.min()) | (v[:, 0] > phi.max()) | (v[:, 1] < pe.min())
+            | (v[:, 1] > pe.max()))
 
 
 def region_contains(grid: Mapping[str, Any], visited: Any) -> tuple[bool, str]:
@@ -212,8 +252,7 @@ def region_contains(grid: Mapping[str, Any], visited: Any) -> tuple[bool, str]:
     v = np.asarray(visited, dtype=float)
     v = v[v[:, 1] <= 0.0]
     phi, pe = np.asarray(grid["phi"], float), np.asarray(grid["pe"], float)
-    out = ((v[:, 0] < phi.min()) | (v[:, 0] > phi.max()) | (v[:, 1] < pe.min())
-           | (v[:, 1] > pe.max()))
+    out = _outside(grid, visited)
     if np.any(out):
         p = v[np.flatnonzero(out)[0]]
         return False, (f"{int(out.sum())} visits outside the grid, e.g. (phi, Pe) = "
@@ -250,9 +289,16 @@ def build_spec(region: Region, source: str = "dilute", fidelity: str = "low", *,
     n_phi = preset["n_phi"] if n_phi is None else int(n_phi)
     n_pe = preset["n_pe"] if n_pe is None else int(n_pe)
     floor = preset["pe_floor"] if pe_floor is None else float(pe_floor)
+    if region.phi[1] > PHI_CAP[source]:
+        raise ValueError(f"region phi up to {region.phi[1]:.4g} exceeds the {source} sweep's "
+                         f"limit {PHI_CAP[source]}; allowed range [0, {PHI_CAP[source]}]")
     pe_lo, pe_hi = region.pe
-    if source == "bd" and pe_hi == 0.0:
-        pe_hi = -min(floor, abs(pe_lo) / 10.0)    # BD cannot compress at Pe = 0
+    if source == "bd" and pe_hi > -1e-3:
+        # BD cannot compress at Pe = 0 (and needs |Pe| >= 1e-3): the table stops short of 0
+        pe_hi = -max(1e-3, abs(pe_lo) * floor)
+        if pe_hi <= pe_lo:
+            raise ValueError(f"the region's largest compression rate Pe = {pe_lo:.3g} is too "
+                             "slow for BD compression (|Pe| >= 1e-3 needed)")
     spec: dict[str, Any] = {
         "source": source,
         "name": name,
@@ -315,6 +361,8 @@ class NeedsResult:
     region: Region
     visited: np.ndarray
     contains: bool
+    uncovered: int
+    uncovered_message: str
     case_out: str | None
     wall_time_s: float
     analytic_bulk_viscosity: dict[str, Any]
@@ -324,7 +372,8 @@ class NeedsResult:
                 "grid": self.spec["grid"], "numerics": self.spec["numerics"],
                 "fidelity": self.spec["fidelity"], "table": self.spec["output"]["table"],
                 "points_grid": [len(self.spec["grid"]["phi"]), len(self.spec["grid"]["pe"])],
-                "contains_all_visits": self.contains, "case_out": self.case_out,
+                "contains_all_visits": self.contains, "uncovered_visits": self.uncovered,
+                "uncovered": self.uncovered_message, "case_out": self.case_out,
                 "analytic_bulk_viscosity": self.analytic_bulk_viscosity,
                 "wall_time_s": self.wall_time_s}
 
@@ -366,6 +415,8 @@ def needs(case_path: str | os.PathLike, out: str | os.PathLike, *, source: str =
     case_path = Path(case_path)
     out = Path(out)
     case = load_case(case_path)
+    cheap = copy.deepcopy(case)
+    cheap.model = {**cheap.model, "baseline": False}     # only the run that evaluates kappa
     analytic = dict(analytic or {"model": "scaled-nohi"})
     clos_spec = copy.deepcopy(case.closures_spec or {})
     for entry in clos_spec.values():
@@ -375,7 +426,7 @@ def needs(case_path: str | os.PathLike, out: str | os.PathLike, *, source: str =
                 entry["table"] = str((Path(case.base_dir) / p).resolve())
     clos_spec["bulk_viscosity"] = analytic
     closures = Closures.from_spec(clos_spec, base_dir=case.base_dir)
-    result = run_case(case, closures=closures, record_visits=True)
+    result = run_case(cheap, closures=closures, record_visits=True, progress=False)
     visited = np.asarray(result.visited, dtype=float)
     region = region_from_visits(visited, source, phi_margin, pe_margin)
     table_path = Path(table) if table is not None else out.with_suffix(".h5")
@@ -384,8 +435,9 @@ def needs(case_path: str | os.PathLike, out: str | os.PathLike, *, source: str =
                       case=os.path.relpath(case_path.resolve(), out.resolve().parent),
                       numerics=numerics, n_phi=n_phi, n_pe=n_pe, pe_floor=pe_floor)
     ok, msg = region_contains(spec["grid"], visited)
-    if not ok:
+    if not ok and source == "dilute":
         raise RuntimeError(f"internal error: the spec misses visits: {msg}")
+    uncovered = 0 if ok else int(np.count_nonzero(_outside(spec["grid"], visited)))
     header = (f"Sweep spec written by `python -m macro needs {case_path}`.\n"
               f"Run it: python -m micro sweep {out}\n"
               f"Visited phi [{region.visited_phi[0]:.4g}, {region.visited_phi[1]:.4g}], "
@@ -395,12 +447,13 @@ def needs(case_path: str | os.PathLike, out: str | os.PathLike, *, source: str =
     written_case = None
     if case_out is not None:
         case_out = Path(case_out)
-        fb = analytic if region.expansion_visits else None
+        fb = analytic if (region.expansion_visits or uncovered) else None
         raw = rerun_case(case.raw, Path(case.base_dir), case_out, table_path, source, fb)
         _write_yaml(case_out, raw, f"Copy of {case_path} reading the table of sweep {out}.")
         written_case = str(case_out)
     return NeedsResult(case=str(case_path), spec_path=str(out), spec=spec, region=region,
-                       visited=visited, contains=ok, case_out=written_case,
+                       visited=visited, contains=ok, uncovered=uncovered,
+                       uncovered_message="" if ok else msg, case_out=written_case,
                        wall_time_s=time.perf_counter() - t0,
                        analytic_bulk_viscosity=analytic)
 
@@ -424,7 +477,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--n-phi", type=int, default=None, help="phi nodes (overrides fidelity)")
     p.add_argument("--n-pe", type=int, default=None, help="Pe nodes (overrides fidelity)")
     p.add_argument("--pe-floor", type=float, default=None,
-                   help="smallest nonzero |Pe| node when the region reaches Pe = 0")
+                   help="smallest nonzero |Pe| node relative to the largest, when the region "
+                        "reaches Pe = 0")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="explicit numerical setting of the source, e.g. --set n_points=300 "
                         "(repeatable; overrides the fidelity preset)")
@@ -467,6 +521,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  note: {r.expansion_visits} visits in expansion (Pe up to "
               f"{r.expansion_pe_max:.3g} > 0) are not sweepable; the rerun case keeps the "
               f"analytic closure as explicit fallback there")
+    if res.uncovered:
+        print(f"  note: the {args.source} grid cannot cover {res.uncovered} compressive visits "
+              f"({res.uncovered_message}); BD needs |Pe| >= 1e-3 (the Pe -> 0 limit needs "
+              f"Green-Kubo, not in this version); the rerun case keeps the analytic closure "
+              f"as explicit fallback there")
     g = res.spec["grid"]
     print(f"region phi [{r.phi[0]:.4g}, {r.phi[1]:.4g}] x Pe [{r.pe[0]:.4g}, {r.pe[1]:.4g}] "
           f"-> {len(g['phi'])} x {len(g['pe'])} grid, fidelity {res.spec['fidelity']}")

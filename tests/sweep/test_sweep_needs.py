@@ -1,0 +1,127 @@
+"""`macro needs`: the (phi, Pe) region a scene visits -> a sweep spec -> a table the case runs on.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+from conftest import ROOT, subprocess_env
+
+from closures import Closures
+from closures.scaled import kappa_p_scaled_nohi
+from macro import needs as nd
+from micro import sweep as sw
+
+SHIPPED = ROOT / "cases" / "squeeze_filtration.yaml"
+
+
+# -- region and grid construction (synthetic visits) -------------------------------------------
+
+def test_region_grid_and_spec_roundtrip(tmp_path):
+    rng = np.random.default_rng(1)
+    visits = np.column_stack([rng.uniform(0.31, 0.62, 500), -rng.uniform(1e-4, 3.0, 500)])
+    reg = nd.region_from_visits(visits, "dilute", phi_margin=0.02, pe_margin=0.25)
+    assert reg.phi[0] == pytest.approx(visits[:, 0].min() - 0.02)
+    assert reg.phi[1] == pytest.approx(min(0.635, visits[:, 0].max() + 0.02))
+    assert reg.pe[0] == pytest.approx(1.25 * visits[:, 1].min())
+    assert reg.pe[1] == pytest.approx(visits[:, 1].max() / 1.25)
+    spec = nd.build_spec(reg, "dilute", "low", table="t.h5", name="t")
+    assert 0.55 in spec["grid"]["phi"]                       # kink/switch points are nodes
+    ok, msg = nd.region_contains(spec["grid"], visits)
+    assert ok, msg
+    loaded = sw.load_spec(spec, base_dir=tmp_path)           # the contract with micro.sweep
+    assert loaded.grid["phi"] == sorted(spec["grid"]["phi"])
+    with pytest.raises(ValueError, match="exceeds the bd sweep's limit"):
+        nd.build_spec(reg, "bd", "low", table="b.h5", name="b")
+    vb = visits[visits[:, 0] < 0.58]
+    rb = nd.region_from_visits(vb, "bd")
+    bd = nd.build_spec(rb, "bd", "low", table="b.h5", name="b")
+    assert sw.load_spec(bd, base_dir=tmp_path).source == "bd"
+    assert nd.region_contains(bd["grid"], vb)[0]
+    # a region reaching Pe = 0: the dilute grid ends at 0, BD stops at -|Pe|max * floor
+    v0 = np.vstack([visits, [[0.4, 0.0], [0.4, 1e-13]]])
+    r0 = nd.region_from_visits(v0, "dilute")
+    assert r0.pe[1] == 0.0 and r0.expansion_visits == 1
+    g0 = nd.build_spec(r0, "dilute", "low", table="t.h5", name="t")["grid"]
+    assert g0["pe"][-1] == 0.0 and nd.region_contains(g0, v0)[0]
+    assert not nd.region_contains({"phi": [0.35, 0.6], "pe": [-3, 0]}, visits)[0]
+    with pytest.raises(ValueError, match="above the dilute sweep's limit"):
+        nd.region_from_visits([[0.639, -1.0]], "dilute")
+    with pytest.raises(ValueError, match="never compresses"):
+        nd.region_from_visits([[0.3, 0.0]], "dilute")
+
+
+def _check_case_flow(tmp_path, case_path, fidelity="low"):
+    """needs -> spec contains every visit -> sweep -> the case runs on the table."""
+    from macro import load_case, run_case
+
+    out, case_out = tmp_path / "need.yaml", tmp_path / "case_table.yaml"
+    res = nd.needs(case_path, out, fidelity=fidelity, case_out=case_out)
+    visited = res.visited                                    # the run's own record
+    assert visited.shape[0] > 100 and visited.shape[1] == 2
+    spec = sw.load_spec(out)
+    comp = visited[visited[:, 1] <= 0.0]
+    g = spec.grid
+    assert comp[:, 0].min() >= min(g["phi"]) and comp[:, 0].max() <= max(g["phi"])
+    assert comp[:, 1].min() >= min(g["pe"]) and comp[:, 1].max() <= max(g["pe"])
+    with cf.ThreadPoolExecutor(2) as ex:
+        rep = sw.run_sweep(spec, ex, progress=False)
+    assert rep.points_failed == 0
+    # the table reproduces the analytic closure the cheap run used, at every visit
+    c = Closures.from_spec({"bulk_viscosity": {"table": str(spec.table), "quantity": "kappa_P"}})
+    rel = np.abs(c.bulk_viscosity(comp[:, 0], comp[:, 1]) / kappa_p_scaled_nohi(*comp.T) - 1)
+    case2 = load_case(case_out)
+    assert case2.closures_spec["bulk_viscosity"]["table"] == "need.h5"
+    case2.model = {**case2.model, "baseline": False}
+    run = run_case(case2, record_visits=True, progress=False)
+    assert run.complete
+    return res, rel, run
+
+
+def test_needs_on_shortened_shipped_case(tmp_path):
+    """The shipped squeeze case, coarsened (80 cells) and stopped at 98 % of the gap so it runs
+    in seconds: the written spec covers every visit, and the case runs on the table.
+
+    The table (low fidelity, 14 x 10 nodes) reproduces the analytic scaled-nohi closure at the
+    visits to 3 % (measured 2.9 % on the full case; the largest errors sit between Pe = 0 and
+    the first node, where kappa_hat - 12 ~ sqrt(|Pe|))."""
+    raw = yaml.safe_load(SHIPPED.read_text())
+    raw["numerics"].update(cells=80, n_outputs=2)
+    raw["end"] = {"compression_ratio": 0.98}
+    case = tmp_path / "quick.yaml"
+    case.write_text(yaml.safe_dump(raw))
+    res, rel, run = _check_case_flow(tmp_path, case)
+    assert rel.max() < 0.03, rel.max()
+    assert run.visited[:, 0].max() <= max(sw.load_spec(tmp_path / "need.yaml").grid["phi"])
+
+
+def test_needs_cli_json(tmp_path):
+    raw = yaml.safe_load(SHIPPED.read_text())
+    raw["numerics"].update(cells=80, n_outputs=2)
+    raw["end"] = {"compression_ratio": 0.99}
+    case = tmp_path / "quick.yaml"
+    case.write_text(yaml.safe_dump(raw))
+    out = subprocess.run([sys.executable, "-m", "macro", "needs", str(case), "--out",
+                          str(tmp_path / "s.yaml"), "--source", "bd", "--fidelity", "low",
+                          "--set", "n=64", "--json"], cwd=ROOT, env=subprocess_env(),
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    import json
+    d = json.loads(out.stdout)
+    assert d["fidelity"] == "custom" and d["numerics"]["n"] == 64
+    spec = sw.load_spec(tmp_path / "s.yaml")
+    assert spec.source == "bd" and max(spec.grid["pe"]) <= -1e-3
+    # the scene sits at Pe = 0 at times: BD cannot cover that band, and says so
+    assert not d["contains_all_visits"] and d["uncovered_visits"] > 0
+
+
+@pytest.mark.slow
+def test_needs_on_shipped_case_full(tmp_path):
+    """The shipped case unmodified (about a minute on a loaded 2-core machine)."""
+    res, rel, run = _check_case_flow(tmp_path, SHIPPED)
+    assert rel.max() < 0.03, rel.max()
