@@ -265,8 +265,9 @@ def linear_response(bhat: float | None = None, hydrodynamics: str = "full",
     x = np.exp(u) - eps
     x[0] = 0.0
     rho = 2.0 + x
-    G, W, Pi = hyd.evaluate(rho)
-    vp = rho * (W - 1.0)
+    d = hyd.evaluate_all(rho)
+    G, W, Pi = d["G"], d["W"], d["Pi"]
+    vp = rho * d["Wm1"]
     integrand = (8.0 / rho**2 + vp) / G * (x + eps)      # d/du
     # tail: ∫_R^∞ (c/ρ²)(1 + 3/(2b̂ρ)) dρ with c = R²(8/R² + v′(R))
     R = rho[-1]
