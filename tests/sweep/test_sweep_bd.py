@@ -1,0 +1,89 @@
+"""BD sweeps: chunk assembly (pooled means and errors, strict masking), the shipped night spec,
+and (slow) a tiny real BD sweep checked for reproducibility and against thesis Table 6.1."""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import csv
+import json
+
+import numpy as np
+import pytest
+from conftest import ROOT
+
+from closures import ClosureTable
+from micro import sweep as sw
+
+TINY = {"source": "bd", "name": "bd_tiny",
+        "grid": {"phi": [0.1, 0.2], "pe": [-16.6666666667, -1.66666666667]},
+        "numerics": {"n": 64, "runs": 4, "runs_per_point": 2},
+        "output": {"table": "bd_tiny.h5"}}
+
+
+def test_bd_chunk_assembly_pooled_and_strict(tmp_path):
+    """Assembly math on synthetic chunk records: realisation-weighted mean and
+    SE = sqrt(sum n_i^2 SE_i^2)/sum n_i; a missing chunk or a chunk whose realisations did not
+    all reach a target masks the cell instead of averaging fewer realisations."""
+    spec = sw.load_spec({**TINY, "grid": {"phi": [0.1, 0.2], "pe": [-10.0, -1.0]},
+                         "numerics": {"n": 64, "runs": 8, "runs_per_point": 2}},
+                        base_dir=tmp_path)
+    rng = np.random.default_rng(0)
+    records, chunks = {}, {}
+    for p in spec.points():
+        m = rng.uniform(1, 10, 2)
+        rec = {"runs": 2, "phi": [0.1, 0.2], "pressure": list(m),
+               "pressure_err": list(0.1 * m), "kappa_P": list(m / 10),
+               "kappa_P_err": list(m / 100), "runs_used": [2.0, 2.0]}
+        records[p.key] = rec
+        chunks.setdefault(p.params["pe"], []).append(rec)
+    parts = sw.BD.assemble(spec, records)
+    for j, pe in enumerate(spec.grid["pe"]):
+        ms = np.array([r["pressure"] for r in chunks[pe]])
+        se = np.array([r["pressure_err"] for r in chunks[pe]])
+        np.testing.assert_allclose(parts["values"]["pressure"][:, j], ms.mean(0), rtol=1e-14)
+        np.testing.assert_allclose(parts["errors"]["pressure"][:, j],
+                                   np.sqrt((se ** 2).sum(0)) / len(ms), rtol=1e-14)
+    assert parts["valid"].all()
+    first = next(iter(chunks[-1.0]))
+    first["runs_used"] = [2.0, 1.0]                       # one run stopped short of phi=0.2
+    drop = next(p.key for p in spec.points() if p.params == {"pe": -10.0, "chunk": 3})
+    records[drop] = None                                  # a failed chunk at Pe = -10
+    parts = sw.BD.assemble(spec, records)
+    assert parts["valid"].tolist() == [[False, True], [False, False]]
+
+
+def test_bd_night_spec():
+    spec = sw.load_spec(ROOT / "cases" / "sweeps" / "bd_night.yaml")
+    pts = spec.points()
+    assert spec.source == "bd" and len(pts) == 6 * 20
+    assert spec.numerics["n"] == 1000 and spec.numerics["runs"] == 200
+    assert len({p.seed for p in pts}) == len(pts)         # independent streams per chunk
+    assert all(p.numerics["runs"] == 10 for p in pts)
+
+
+@pytest.mark.slow
+def test_tiny_bd_sweep_reproducible_and_near_thesis(tmp_path):
+    """4 points of 2 realisations (N = 64) at -6Pe = 100 and 10. A point recomputed from its key's
+    seed is bit-identical to its file; the pooled pressure agrees with thesis Table 6.1
+    (N = 1000, 200 runs) within 4 standard errors plus 15 % (N = 64 finite-size and time-step
+    effects are not quantified here; measured agreement ~5 %)."""
+    spec = sw.load_spec(TINY, base_dir=tmp_path)
+    with cf.ThreadPoolExecutor(1) as ex:
+        rep = sw.run_sweep(spec, ex, progress=False)
+    assert rep.points_done == 4 and rep.points_failed == 0
+    p = spec.points()[1]
+    again = sw.BD.compute(p.params, p.numerics, p.seed)
+    stored = json.loads(spec.point_path(p.key).read_text())["result"]
+    assert again["pressure"] == stored["pressure"]
+    t = ClosureTable.read(spec.table)
+    assert t.valid.all()
+    ref = {}
+    with open(ROOT.parent / "shared" / "reference" / "thesis" /
+              "table6_1_bd_compression_Pi.csv") as fh:
+        for row in csv.DictReader(line for line in fh if not line.startswith("#")):
+            ref[(float(row["minus6Pe"]), float(row["phi"]))] = float(row["Pi_over_nkT"])
+    for j, pe in enumerate(spec.grid["pe"]):
+        for i, phi in enumerate(spec.grid["phi"]):
+            val, err = t.values["pressure"][i, j], t.errors["pressure"][i, j]
+            thesis = ref[(round(-6 * pe), phi)]
+            assert abs(val - thesis) < 4 * err + 0.15 * thesis, (pe, phi, val, err, thesis)
