@@ -1,5 +1,7 @@
 """Closures bundle: spec handling, shipped defaults vs their analytic models, refusals."""
 
+import logging
+
 import numpy as np
 import pytest
 
@@ -34,6 +36,7 @@ def test_default_tables_reproduce_their_analytic_models():
 
 
 def test_default_bundle_falls_back_outside_tables(caplog):
+    caplog.set_level(logging.WARNING, logger="closures")
     c = default_closures()
     # φ = 0.639 lies above the tables (0.638) but below phi_max: explicit analytic fallback
     k = c.bulk_viscosity(0.639, -1.0)

@@ -1,6 +1,7 @@
 """ClosureTable: HDF5 round trip, exact nodes, interpolation error, refusals, monotonicity."""
 
 import json
+import logging
 
 import h5py
 import numpy as np
@@ -85,6 +86,7 @@ def test_out_of_range_raises_naming_the_bound(written):
 
 
 def test_explicit_fallback_is_used_only_outside_and_logged(written, caplog):
+    caplog.set_level(logging.INFO, logger="closures")
     table, _ = written
     phi = np.array([0.2, 0.6])
     got = table.evaluate("kappa_P", phi=phi, pe=-1.0,
