@@ -428,6 +428,9 @@ def needs(case_path: str | os.PathLike, out: str | os.PathLike, *, source: str =
     closures = Closures.from_spec(clos_spec, base_dir=case.base_dir)
     result = run_case(cheap, closures=closures, record_visits=True, progress=False)
     visited = np.asarray(result.visited, dtype=float)
+    if visited.size == 0:
+        raise ValueError(f"case {case_path} never evaluates the bulk-viscosity closure "
+                         "(model.bulk_viscosity: false?); it needs no sweep")
     region = region_from_visits(visited, source, phi_margin, pe_margin)
     table_path = Path(table) if table is not None else out.with_suffix(".h5")
     rel_table = os.path.relpath(table_path.resolve(), out.resolve().parent)
@@ -482,6 +485,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="explicit numerical setting of the source, e.g. --set n_points=300 "
                         "(repeatable; overrides the fidelity preset)")
+    p.add_argument("--visits-out", default=None, metavar="FILE.npy",
+                   help="also save the run's record of (phi, Pe) visits, an (M, 2) array")
     p.add_argument("--json", action="store_true", help="print exactly one JSON object")
     return p
 
@@ -510,6 +515,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"macro needs: {exc}", file=sys.stderr)
         return 2
     d = res.to_dict()
+    if args.visits_out:
+        tmp = Path(args.visits_out).with_name(f".{Path(args.visits_out).name}.tmp.npy")
+        np.save(tmp, res.visited)
+        os.replace(tmp, args.visits_out)
+        d["visits_out"] = str(args.visits_out)
     if args.json:
         print(json.dumps(d))
         return 0

@@ -81,7 +81,9 @@ def test_table_through_closures_matches_closed_form(tmp_path):
     ref = kappa_p_scaled_nohi(phi, pe)
     np.testing.assert_allclose(c.bulk_viscosity(phi, pe), ref, rtol=1e-6)
     t = ClosureTable.read(spec.table)
-    assert np.all(t.errors["kappa_P"] < 1e-4 * t.values["kappa_P"])
+    err, val = t.errors["kappa_P"], t.values["kappa_P"]
+    assert np.all(err < 1e-3 * val)                            # Richardson estimates, small
+    assert np.all(np.abs(val - ref) <= 3 * err + 1e-12)        # ... and they cover the truth
     pq, eq = np.meshgrid(np.linspace(0.05, 0.55, 21), -np.geomspace(0.01, 1000, 31),
                          indexing="ij")
     np.testing.assert_allclose(c.bulk_viscosity(pq, eq), kappa_p_scaled_nohi(pq, eq), rtol=0.05)

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import concurrent.futures as cf
+import json
 import subprocess
 import sys
 
@@ -57,18 +58,26 @@ def test_region_grid_and_spec_roundtrip(tmp_path):
 
 
 def _check_case_flow(tmp_path, case_path, fidelity="low"):
-    """needs -> spec contains every visit -> sweep -> the case runs on the table."""
+    """`python -m macro needs` -> spec contains every visit of the run's own record -> sweep
+    -> the case copy runs on the assembled table."""
     from macro import load_case, run_case
 
-    out, case_out = tmp_path / "need.yaml", tmp_path / "case_table.yaml"
-    res = nd.needs(case_path, out, fidelity=fidelity, case_out=case_out)
-    visited = res.visited                                    # the run's own record
+    out, case_out, vis = tmp_path / "need.yaml", tmp_path / "case_table.yaml", tmp_path / "v.npy"
+    cp = subprocess.run([sys.executable, "-m", "macro", "needs", str(case_path), "--out",
+                         str(out), "--case-out", str(case_out), "--fidelity", fidelity,
+                         "--visits-out", str(vis), "--json"], cwd=ROOT, env=subprocess_env(),
+                        capture_output=True, text=True, timeout=600)
+    assert cp.returncode == 0, cp.stderr
+    summary = json.loads(cp.stdout)
+    visited = np.load(vis)                                   # the run's own record
     assert visited.shape[0] > 100 and visited.shape[1] == 2
+    assert summary["region"]["n_visits"] == visited.shape[0]
     spec = sw.load_spec(out)
     comp = visited[visited[:, 1] <= 0.0]
     g = spec.grid
     assert comp[:, 0].min() >= min(g["phi"]) and comp[:, 0].max() <= max(g["phi"])
     assert comp[:, 1].min() >= min(g["pe"]) and comp[:, 1].max() <= max(g["pe"])
+    assert summary["contains_all_visits"]
     with cf.ThreadPoolExecutor(2) as ex:
         rep = sw.run_sweep(spec, ex, progress=False)
     assert rep.points_failed == 0
@@ -80,48 +89,34 @@ def _check_case_flow(tmp_path, case_path, fidelity="low"):
     case2.model = {**case2.model, "baseline": False}
     run = run_case(case2, record_visits=True, progress=False)
     assert run.complete
-    return res, rel, run
+    return visited, rel, run
 
 
 def test_needs_on_shortened_shipped_case(tmp_path):
     """The shipped squeeze case, coarsened (80 cells) and stopped at 98 % of the gap so it runs
     in seconds: the written spec covers every visit, and the case runs on the table.
 
-    The table (low fidelity, 14 x 10 nodes) reproduces the analytic scaled-nohi closure at the
-    visits to 3 % (measured 2.9 % on the full case; the largest errors sit between Pe = 0 and
-    the first node, where kappa_hat - 12 ~ sqrt(|Pe|))."""
+    The table (low fidelity) reproduces the analytic scaled-nohi closure at the visits to 3 %
+    (measured 2.9 % on the full case; the largest errors sit between Pe = 0 and the first
+    node, where kappa_hat - 12 ~ sqrt(|Pe|)).  A BD spec for the same visits cannot reach
+    Pe = 0 (BD needs |Pe| >= 1e-3) and reports the gap."""
     raw = yaml.safe_load(SHIPPED.read_text())
     raw["numerics"].update(cells=80, n_outputs=2)
     raw["end"] = {"compression_ratio": 0.98}
     case = tmp_path / "quick.yaml"
     case.write_text(yaml.safe_dump(raw))
-    res, rel, run = _check_case_flow(tmp_path, case)
+    visited, rel, run = _check_case_flow(tmp_path, case)
     assert rel.max() < 0.03, rel.max()
-    assert run.visited[:, 0].max() <= max(sw.load_spec(tmp_path / "need.yaml").grid["phi"])
-
-
-def test_needs_cli_json(tmp_path):
-    raw = yaml.safe_load(SHIPPED.read_text())
-    raw["numerics"].update(cells=80, n_outputs=2)
-    raw["end"] = {"compression_ratio": 0.99}
-    case = tmp_path / "quick.yaml"
-    case.write_text(yaml.safe_dump(raw))
-    out = subprocess.run([sys.executable, "-m", "macro", "needs", str(case), "--out",
-                          str(tmp_path / "s.yaml"), "--source", "bd", "--fidelity", "low",
-                          "--set", "n=64", "--json"], cwd=ROOT, env=subprocess_env(),
-                         capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0, out.stderr
-    import json
-    d = json.loads(out.stdout)
-    assert d["fidelity"] == "custom" and d["numerics"]["n"] == 64
-    spec = sw.load_spec(tmp_path / "s.yaml")
-    assert spec.source == "bd" and max(spec.grid["pe"]) <= -1e-3
-    # the scene sits at Pe = 0 at times: BD cannot cover that band, and says so
-    assert not d["contains_all_visits"] and d["uncovered_visits"] > 0
+    grid = sw.load_spec(tmp_path / "need.yaml").grid
+    assert nd.region_contains(grid, run.visited)[0]          # the rerun stayed inside too
+    region = nd.region_from_visits(visited, "bd")
+    bd = nd.build_spec(region, "bd", "low", table="b.h5", name="b", numerics={"n": 64})
+    assert bd["fidelity"] == "custom" and sw.load_spec(bd, base_dir=tmp_path).source == "bd"
+    assert max(bd["grid"]["pe"]) <= -1e-3 and not nd.region_contains(bd["grid"], visited)[0]
 
 
 @pytest.mark.slow
 def test_needs_on_shipped_case_full(tmp_path):
     """The shipped case unmodified (about a minute on a loaded 2-core machine)."""
-    res, rel, run = _check_case_flow(tmp_path, SHIPPED)
+    _, rel, run = _check_case_flow(tmp_path, SHIPPED)
     assert rel.max() < 0.03, rel.max()
