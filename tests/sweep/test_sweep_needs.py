@@ -97,8 +97,8 @@ def test_needs_on_shortened_shipped_case(tmp_path):
     in seconds: the written spec covers every visit, and the case runs on the table.
 
     The table (low fidelity) reproduces the analytic scaled-nohi closure at the visits to 3 %
-    (measured 2.9 % on the full case; the largest errors sit between Pe = 0 and the first
-    node, where kappa_hat - 12 ~ sqrt(|Pe|)).  A BD spec for the same visits cannot reach
+    (measured 2.9 % on the full case; the largest errors sit just above the D_hat kink at
+    phi = 0.3, between the phi nodes 0.3 and 0.4 of the low-fidelity grid).  A BD spec for the same visits cannot reach
     Pe = 0 (BD needs |Pe| >= 1e-3) and reports the gap."""
     raw = yaml.safe_load(SHIPPED.read_text())
     raw["numerics"].update(cells=80, n_outputs=2)
