@@ -57,7 +57,12 @@ def run() -> dict:
     for p in -np.logspace(-5, 4, 50):
         steady_compression(p, bhat=1.0 + 3.3e-4, keep_profile=False)
     curve = time.perf_counter() - t0
-    return {"rows": rows, "kappa_curve_50_points_full_hi_s": curve}
+    # one cold solve (new bhat: hydro functions evaluated on both grids)
+    _operator._CACHE.clear()
+    t0 = time.perf_counter()
+    steady_compression(-3.0, bhat=1.0 + 7.7e-3, keep_profile=False)
+    cold = time.perf_counter() - t0
+    return {"rows": rows, "kappa_curve_50_points_full_hi_s": curve, "cold_single_solve_s": cold}
 
 
 def main() -> None:
@@ -72,7 +77,8 @@ def main() -> None:
               f"{r['pe']:8.0e} {r['ppd']:4d} {str(r['richardson'])[0]:>4s} {r['points']:6d} "
               f"{r['err_f_contact']:9.1e} {r['err_kappa_total']:9.1e} {1e3 * r['wall_s']:8.2f}")
     print(f"50-point kappa(Pe) curve with HI (cold hydro cache): "
-          f"{res['kappa_curve_50_points_full_hi_s']:.2f} s")
+          f"{res['kappa_curve_50_points_full_hi_s']:.2f} s; one cold solve (new bhat): "
+          f"{1e3 * res['cold_single_solve_s']:.1f} ms")
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(res, fh, indent=1)

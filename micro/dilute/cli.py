@@ -1,4 +1,4 @@
-"""``python -m micro dilute {steady,oscillatory,transient,linear,temporal,figures,table} ...``."""
+"""CLI: ``python -m micro dilute {steady,linear,oscillatory,transient,temporal,...}``."""
 
 from __future__ import annotations
 
@@ -49,6 +49,9 @@ def _parser() -> argparse.ArgumentParser:
     p = sub.add_parser("figures", help="regenerate Figs 2.2-2.10 and 3.1-3.6 as PNG")
     p.add_argument("--out", required=True)
     p.add_argument("--quick", action="store_true", help="coarser sampling (smoke test)")
+    p = sub.add_parser("constants", help="recompute the thesis's quoted constants (JSON)")
+    p.add_argument("--quick", action="store_true")
+    p.add_argument("--json", action="store_true")
     p = sub.add_parser("table", help="write the shipped dilute closure tables")
     p.add_argument("--out-dir", default="closures/data")
     p.add_argument("--quick", action="store_true")
@@ -127,6 +130,11 @@ def _run(args) -> int:
 
         paths = make_figures(args.out, quick=args.quick)
         print("\n".join(str(p) for p in paths))
+    elif args.cmd == "constants":
+        from micro.dilute.thesis import thesis_constants
+
+        d = thesis_constants(quick=args.quick)
+        print(json.dumps(d, indent=None if args.json else 1, default=float))
     elif args.cmd == "table":
         from micro.dilute.table import write_tables
 
