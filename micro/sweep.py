@@ -214,7 +214,15 @@ class _Checker:
                integer: bool = False) -> float | int | None:
         kind = "an integer" if integer else "a number"
         if isinstance(obj, bool) or not isinstance(obj, (int, float)):
-            self.err(path, f"expected {kind}, got {type(obj).__name__} {obj!r}")
+            hint = ""
+            if isinstance(obj, str):
+                try:
+                    float(obj)
+                    hint = (" (YAML 1.1 reads exponent floats without a decimal point as "
+                            "strings: write e.g. 1.0e-5, not 1e-5)")
+                except ValueError:
+                    pass
+            self.err(path, f"expected {kind}, got {type(obj).__name__} {obj!r}{hint}")
             return None
         if integer and not isinstance(obj, int):
             if float(obj).is_integer():
