@@ -44,7 +44,10 @@ Conventions (all functions dimensionless, s = r/a, gap xi = s - 2, d = (x2 - x1)
   (U2 - U1).d = (Edot r / 3) W(s); W = 1 - G (X11P - X12P) 4/(3 s); W -> 1 - 2 s^-3, W ~ (3/2) xi
   ln(1/xi) -> 0 at contact.  The thesis's v' (eqs 2.25, 2.32, 3.3, 5.28; r scaled by b,
   s = r bhat) is v'(r) = r (W(r bhat) - 1), see :func:`relative_expansion_velocity`.
-* ``W_thesis`` - the thesis's eq. 3.35 W = r^-2 d(r^2 v')/dr = 3 (W - 1) + s dW/ds (bhat-free).
+* ``W_minus_1`` - W - 1 evaluated without cancellation (-2 s^-3 - 10 s^-6 + ... far away).
+* ``W_thesis`` - the thesis's eq. 3.35 W = r^-2 d(r^2 v')/dr = 3 (W - 1) + s dW/ds (bhat-free),
+  evaluated as s^-2 d/ds[s^3 (W - 1)] without cancellation (30 s^-6 far away, -3 ln xi near
+  contact).
 * ``brownian_pressure`` - B = (2/3) G (X11P - X12P) = (s/2)(1 - W): with equal and opposite
   external forces f along d (F2 = -F1 = f d, pushing apart), the pressure moment of each sphere is
   int x.sigma.n dS = -a f B, the isotropic part of the divergence term of R_SU . R_FU^-1 that
@@ -74,7 +77,7 @@ __all__ = ["TwoSphereFunctions", "two_sphere_functions", "relative_expansion_vel
 T11Q_ISOLATED = 2.0
 FUNCTION_NAMES = ("G", "H", "x11a", "x12a", "y11a", "y12a", "X11A", "X12A", "X11P", "X12P",
                   "X11Q", "X12Q", "T11Q", "T12Q", "W", "brownian_pressure", "W_thesis",
-                  "XPxa_self", "XPxa_cross")
+                  "XPxa_self", "XPxa_cross", "W_minus_1")
 # limits at exact contact (s = 2): +1 -> +inf, -1 -> -inf, 0 -> value from the lubrication form
 _CONTACT_INF = {"X11A": 1, "X12A": -1, "X11P": 1, "X12P": -1, "X11Q": 1, "X12Q": 1, "T11Q": 1,
                 "T12Q": 1, "W_thesis": 1}
@@ -112,6 +115,7 @@ class TwoSphereFunctions:
     W_thesis: np.ndarray
     XPxa_self: np.ndarray
     XPxa_cross: np.ndarray
+    W_minus_1: np.ndarray
     derivatives: dict[str, np.ndarray] | None = field(default=None, repr=False)
 
     def __getattr__(self, name: str):
@@ -188,15 +192,12 @@ def two_sphere_functions(s, derivatives: bool = False, table: str | None = None
     tab = load_table(table)
     vals, ders = eval_kernel(work, *tab.kernel_args())
     res = {name: vals[i] for i, name in enumerate(OUT_NAMES)}
-    dres = {f"d{name}_ds": ders[i] for i, name in enumerate(OUT_NAMES) if name != "W_thesis"}
-    # transverse functions: not in the table version 1 (see docs/hydro.md)
-    nanv = np.full(flat.size, np.nan)
-    for k in ("H", "y11a", "y12a"):
-        res[k] = nanv.copy()
-        dres[f"d{k}_ds"] = nanv.copy()
+    dres = {f"d{name}_ds": ders[i] for i, name in enumerate(OUT_NAMES)
+            if name not in ("W_thesis", "W_minus_1")}
     if contact.any():
         res["G"][contact] = 0.0
         res["W"][contact] = 0.0
+        res["W_minus_1"][contact] = -1.0
         res["brownian_pressure"][contact] = 1.0
         for k, sg in _CONTACT_INF.items():
             res[k][contact] = sg * np.inf
@@ -242,11 +243,11 @@ def relative_expansion_velocity(r, bhat: float = 1.0, derivative: bool = False,
         raise ValueError(f"r must satisfy r*bhat >= 2 (allowed range [{2.0 / bhat!r}, inf) for "
                          f"bhat={bhat!r}); got r={bad!r}")
     f = two_sphere_functions(s, derivatives=derivative, table=table)
-    v = r * (f.W - 1.0)
+    v = r * f.W_minus_1
     if not derivative:
         return v
     dW = f.derivatives["dW_ds"]
-    dv = (f.W - 1.0) + s * dW
+    dv = f.W_minus_1 + s * dW
     return v, dv
 
 

@@ -14,6 +14,11 @@ mu a U, mu a^2 (d.E.d), mu a^2 Edot.  With xi = s - 2, L = ln(1/xi), u = ln(xi):
  6     Tp    xi (T11 + T12)             -pi + (21 pi/10) xi L + ...
  7     Tm    T11 - T12                  -1.212975 + ...            (regular)
  8     Wn    W (1 + xi) / xi            (3/2) L + 3.015 + ...      (W: relative-velocity function)
+ 9     Ys    y11a + y12a                regular (pair translating together, torque-free)
+ 10    Hm    H = y11a - y12a            H0 + O(1/L): from the ln-singular 2x2 resistance
+ 11    Vm    (1 - W) s^3 / 8            1 + ... ; 1/4 + (5/4) s^-3 far away (W - 1 and the
+                                        divergence W_thesis = -8 s^-2 dVm/ds without the
+                                        cancellation of 3 (W - 1) + s W' at large s)
 
 Each is an analytic, O(1)-conditioned function of u on the whole range, which is what makes a
 uniform-in-u table accurate from contact to far field.  Lubrication forms below the table use
@@ -30,7 +35,7 @@ import math
 
 import numpy as np
 
-NAMES = ("Xm", "Xp", "Pm", "Pp", "Qp", "Qm", "Tp", "Tm", "Wn")
+NAMES = ("Xm", "Xp", "Pm", "Pp", "Qp", "Qm", "Tp", "Tm", "Wn", "Ys", "Hm", "Vm")
 NB = len(NAMES)
 PI = math.pi
 # exact singular coefficients (G1, G2) of the singular combinations; None for regular ones
@@ -44,9 +49,9 @@ NFIT = 6  # coefficient slots per basis function in the lubrication table
 
 
 def basis_from_raw(xi: np.ndarray, raw: dict[str, np.ndarray]) -> np.ndarray:
-    """Raw solver values (X11A, X12A, P11, ... T12) -> basis array of shape (NB-1, n) (no Wn)."""
+    """Raw solver values (X11A, X12A, P11, ... T12) -> basis rows 0..7, shape (8, n)."""
     xi = np.asarray(xi, dtype=float)
-    out = np.empty((NB - 1, xi.size))
+    out = np.empty((8, xi.size))
     out[0] = xi * (raw["X11A"] - raw["X12A"])
     out[1] = raw["X11A"] + raw["X12A"]
     out[2] = xi * (raw["P11"] - raw["P12"])
@@ -56,6 +61,12 @@ def basis_from_raw(xi: np.ndarray, raw: dict[str, np.ndarray]) -> np.ndarray:
     out[6] = xi * (raw["T11"] + raw["T12"])
     out[7] = raw["T11"] - raw["T12"]
     return out
+
+
+def vm_from_basis(xi, Xm, Pm):
+    """(1 - W) s^3 / 8 = Pm s^2 / (24 pi Xm) (no cancellation anywhere)."""
+    s = 2.0 + xi
+    return Pm * s * s / (24 * PI * Xm)
 
 
 def wn_from_basis(xi, Xm, Pm):
@@ -116,3 +127,46 @@ def fit_lubrication(name: str, xi: np.ndarray, g: np.ndarray) -> np.ndarray:
     out = np.zeros(NFIT)
     out[: c.size] = c
     return out
+
+
+# ---------------------------------------------------------------------------------------------
+# transverse problem: 2x2 resistance blocks of the mirror subspaces (see _lamb.solve_transverse)
+# "-": U2 = -U1, Omega2 = Omega1 (relative sliding 2(U + a Omega) at the gap): every entry has
+#      the same logarithmic term 2 pi ln(1/xi) (lubrication: Y^A_11 - Y^A_12 ~ (1/3) L and
+#      Y^C_11 + Y^C_12 ~ (1/4) L, rank-one singular part); "+" (U2 = U1, Omega2 = -Omega1):
+#      only the torque-rotation entry is singular, 8 pi (Y^C_11 - Y^C_12) ~ (6 pi/5) L (JO 1984:
+#      1/5 - 1/20).  Coefficients confirmed by free fits to the solver (to 1e-7).
+TRANS_NAMES = ("Rm_FU", "Rm_FO", "Rm_LO", "Rp_FU", "Rp_FO", "Rp_LO")
+TRANS_LOGS = (2 * PI, 2 * PI, 2 * PI, 0.0, 0.0, 6 * PI / 5)
+
+
+def trans_design(xi):
+    """Regular design matrix [1, xi L, xi, xi^2 L^2, xi^2 L, xi^2] and its u-derivative."""
+    return lub_design(xi, False)
+
+
+def fit_transverse(name: str, xi: np.ndarray, v: np.ndarray) -> np.ndarray:
+    xi = np.asarray(xi, dtype=float)
+    y = v - TRANS_LOGS[TRANS_NAMES.index(name)] * -np.log(xi)
+    A, _ = trans_design(xi)
+    scale = np.max(np.abs(A), axis=0)
+    c, *_ = np.linalg.lstsq(A / scale, y, rcond=None)
+    return c / scale
+
+
+def trans_eval(name: str, coef: np.ndarray, xi: np.ndarray):
+    """Lubrication form of a transverse resistance entry: (value, d/du)."""
+    A, dA = trans_design(xi)
+    v = A @ coef
+    dv = dA @ coef
+    k = TRANS_LOGS[TRANS_NAMES.index(name)]
+    return v + k * -np.log(xi), dv - k
+
+
+def mobility_from_block(a, da, b, db, c, dc):
+    """6 pi (R^-1)_00 of [[a, b], [b, c]] and its derivative (same variable as da, db, dc)."""
+    det = a * c - b * b
+    ddet = da * c + a * dc - 2 * b * db
+    m = 6 * PI * c / det
+    dm = 6 * PI * (dc / det - c * ddet / det**2)
+    return m, dm

@@ -17,17 +17,19 @@ import numpy as np
 from numba import njit
 
 OUT_NAMES = ("G", "x11a", "x12a", "X11A", "X12A", "X11P", "X12P", "X11Q", "X12Q", "T11Q",
-             "T12Q", "W", "brownian_pressure", "W_thesis", "XPxa_self", "XPxa_cross")
+             "T12Q", "W", "brownian_pressure", "W_thesis", "XPxa_self", "XPxa_cross", "H", "y11a",
+             "y12a", "W_minus_1")
 NOUT = len(OUT_NAMES)
 PI = math.pi
 _G1 = np.array([0.5, 0.0, 3 * PI, 0.0, -3 * PI, 0.0, -PI, 0.0])
 _G2 = np.array([9.0 / 20.0, 0.0, -9 * PI / 5, 0.0, 9 * PI / 5, 0.0, 21 * PI / 10, 0.0])
 _SING = np.array([True, False, True, False, True, False, True, False])
+TRANS_LOGS = np.array([2 * PI, 2 * PI, 2 * PI, 0.0, 0.0, 6 * PI / 5])
 
 
 @njit(cache=True, inline="always")
 def _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, Td, dTd,
-              W, dW, PdG, dPdG, vals, ders, j):
+              W, dW, Wm1, Wth, PdG, dPdG, Ys, dYs, Hm, dHm, vals, ders, j):
     """Physical outputs and d/ds from the raw sums/differences (see module docstring)."""
     G = 1.0 / Xd
     dG = -dXd / (Xd * Xd)
@@ -60,10 +62,12 @@ def _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, 
     ders[10, j] = -0.5 * (dTs - dTd) * t8
     vals[11, j] = W
     ders[11, j] = dW
-    vals[12, j] = 0.5 * s * (1.0 - W)
-    ders[12, j] = 0.5 * (1.0 - W) - 0.5 * s * dW
-    vals[13, j] = 3.0 * (W - 1.0) + s * dW
+    vals[12, j] = -0.5 * s * Wm1
+    ders[12, j] = -0.5 * Wm1 - 0.5 * s * dW
+    vals[13, j] = Wth
     ders[13, j] = np.nan
+    vals[19, j] = Wm1
+    ders[19, j] = dW
     # X^P x^a combinations without cancellation: self = (Ps' xs + Pd' G)/2, cross = (...-...)/2
     # (PdG = (P11 - P12) G and its derivative come from the caller: d/ds of the product
     # cancels at O(1/xi) near contact and is evaluated from the smooth basis instead)
@@ -71,6 +75,12 @@ def _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, 
     ders[14, j] = 0.5 * (dPs * xs + Ps * dxs + dPdG) * f4
     vals[15, j] = 0.5 * (Ps * xs - PdG) * f4
     ders[15, j] = 0.5 * (dPs * xs + Ps * dxs - dPdG) * f4
+    vals[16, j] = Hm
+    ders[16, j] = dHm
+    vals[17, j] = 0.5 * (Ys + Hm)
+    ders[17, j] = 0.5 * (dYs + dHm)
+    vals[18, j] = 0.5 * (Ys - Hm)
+    ders[18, j] = 0.5 * (dYs - dHm)
 
 
 @njit(cache=True, inline="always")
@@ -86,8 +96,15 @@ def _series(x, c, sign):
     return v, dv
 
 
+@njit(cache=True, inline="always")
+def _mob(a, da, b, db, c, dc):
+    det = a * c - b * b
+    ddet = da * c + a * dc - 2 * b * db
+    return 6 * PI * c / det, 6 * PI * (dc / det - c * ddet / (det * det))
+
+
 @njit(cache=True)
-def _lub_basis(xi, lub, g, gu):
+def _lub_basis(xi, lub, lubt, g, gu):
     L = -math.log(xi)
     for b in range(8):
         c = lub[b]
@@ -109,10 +126,27 @@ def _lub_basis(xi, lub, g, gu):
     Ru = R * (gu[2] / g[2] - gu[0] / g[0] - xi / s)
     g[8] = (1.0 - R) * (1.0 + xi) / xi
     gu[8] = -Ru * (1.0 + xi) / xi - (1.0 - R) / xi
+    g[11] = R * s**3 / 8.0
+    gu[11] = (Ru * s**3 + 3.0 * R * s * s * xi) / 8.0
+    ent = np.empty(6)
+    dent = np.empty(6)
+    for b in range(6):
+        c = lubt[b]
+        v = (c[0] + c[1] * xi * L + c[2] * xi + c[3] * xi * xi * L * L
+             + c[4] * xi * xi * L + c[5] * xi * xi)
+        dv = (c[1] * xi * (L - 1.0) + c[2] * xi + c[3] * xi * xi * (2 * L * L - 2 * L)
+              + c[4] * xi * xi * (2 * L - 1.0) + 2 * c[5] * xi * xi)
+        v += TRANS_LOGS[b] * L
+        dv -= TRANS_LOGS[b]
+        ent[b] = v
+        dent[b] = dv
+    g[10], gu[10] = _mob(ent[0], dent[0], ent[1], dent[1], ent[2], dent[2])
+    g[9], gu[9] = _mob(ent[3], dent[3], ent[4], dent[4], ent[5], dent[5])
 
 
 @njit(cache=True)
-def eval_kernel(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, farxa):
+def eval_kernel(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE, farxa,
+                fary, farw):
     n = xi_arr.size
     nb = tv.shape[0]
     ntab = tv.shape[1]
@@ -141,15 +175,24 @@ def eval_kernel(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, far
             Ts, dTs = 8 * PI / 3 * v, -8 * PI / 3 * dv * x * x
             v, dv = _series(x, farE, -1.0)
             Td, dTd = 8 * PI / 3 * v, -8 * PI / 3 * dv * x * x
-            # W = 1 - Pd / (3 pi s Xd)
-            q = Pd / (3 * PI * s * Xd)
-            W = 1.0 - q
-            dW = -q * (dPd / Pd - dXd / Xd - 1.0 / s)
+            # W - 1 = -2 x^3 q(x), W_thesis = 2 x^4 q'(x) (series of the table file's far_w)
+            q, dq = _series(x, farw, 1.0)
+            Wm1 = -2.0 * x**3 * q
+            W = 1.0 + Wm1
+            dW = 2.0 * x**4 * (3.0 * q + x * dq)
+            Wth = 2.0 * x**4 * dq
             PdG = Pd / Xd
             dPdG = PdG * (dPd / Pd - dXd / Xd)
+            x6 = x**6
+            y11 = 1.0 + fary[0] * x6 + fary[1] * x6 * x * x
+            dy11 = -(6 * fary[0] * x6 + 8 * fary[1] * x6 * x * x) * x
+            y12 = fary[2] * x + fary[3] * x**3 + fary[4] * x6 * x
+            dy12 = -(fary[2] * x + 3 * fary[3] * x**3 + 7 * fary[4] * x6 * x) * x
+            Ys, dYs = y11 + y12, dy11 + dy12
+            Hm, dHm = y11 - y12, dy11 - dy12
         else:
             if xi < xi_min:
-                _lub_basis(xi, lub, g, gu)
+                _lub_basis(xi, lub, lubt, g, gu)
             else:
                 t = (math.log(xi) - u0) / h
                 i = int(math.floor(t))
@@ -184,12 +227,23 @@ def eval_kernel(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, far
             Qd, dQd = g[5], gu[5] * ixi
             Ts, dTs = g[6] * ixi, (gu[6] - g[6]) * ixi * ixi
             Td, dTd = g[7], gu[7] * ixi
-            W = g[8] * xi / (1.0 + xi)
-            dW = gu[8] / (1.0 + xi) + g[8] / ((1.0 + xi) * (1.0 + xi))
+            if s < 3.0:
+                W = g[8] * xi / (1.0 + xi)
+                dW = gu[8] / (1.0 + xi) + g[8] / ((1.0 + xi) * (1.0 + xi))
+                Wm1 = W - 1.0
+                Wth = 3.0 * Wm1 + s * dW
+            else:
+                s3 = s * s * s
+                Wm1 = -8.0 * g[11] / s3
+                W = 1.0 + Wm1
+                dW = -8.0 * gu[11] * ixi / s3 + 24.0 * g[11] / (s3 * s)
+                Wth = -8.0 * gu[11] * ixi / (s * s)
             PdG = g[2] / g[0]
             dPdG = PdG * (gu[2] / g[2] - gu[0] / g[0]) * ixi
+            Ys, dYs = g[9], gu[9] * ixi
+            Hm, dHm = g[10], gu[10] * ixi
         _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, Td, dTd,
-                  W, dW, PdG, dPdG, vals, ders, j)
+                  W, dW, Wm1, Wth, PdG, dPdG, Ys, dYs, Hm, dHm, vals, ders, j)
     return vals, ders
 
 
@@ -205,7 +259,8 @@ def _series_np(x, c, sign):
     return v, dv
 
 
-def eval_reference(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, farxa):
+def eval_reference(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE, farxa,
+                   fary, farw):
     from . import _basis
 
     xi = np.asarray(xi_arr, dtype=float)
@@ -219,13 +274,18 @@ def eval_reference(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, 
     mid = ~low & ~far
     if low.any():
         xl = xi[low]
-        for b, name in enumerate(_basis.NAMES[:-1]):
+        for b, name in enumerate(_basis.NAMES[:8]):
             g[b, low], gu[b, low] = _basis.lub_eval(name, lub[b], xl)
+        tr = [_basis.trans_eval(nm, lubt[b], xl) for b, nm in enumerate(_basis.TRANS_NAMES)]
+        g[10, low], gu[10, low] = _basis.mobility_from_block(*tr[0], *tr[1], *tr[2])
+        g[9, low], gu[9, low] = _basis.mobility_from_block(*tr[3], *tr[4], *tr[5])
         sl = 2.0 + xl
         R = g[2, low] / (3 * PI * sl * g[0, low])
         Ru = R * (gu[2, low] / g[2, low] - gu[0, low] / g[0, low] - xl / sl)
         g[8, low] = (1 - R) * (1 + xl) / xl
         gu[8, low] = -Ru * (1 + xl) / xl - (1 - R) / xl
+        g[11, low] = R * sl**3 / 8
+        gu[11, low] = (Ru * sl**3 + 3 * R * sl**2 * xl) / 8
     if mid.any():
         t = (np.log(xi[mid]) - u0) / h
         i = np.clip(np.floor(t).astype(int), 0, tv.shape[1] - 2)
@@ -247,8 +307,18 @@ def eval_reference(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, 
             "Ts": (g[6] * ixi, (gu[6] - g[6]) * ixi**2), "Td": (g[7], gu[7] * ixi),
             "W": (g[8] * xi / (1 + xi), gu[8] / (1 + xi) + g[8] / (1 + xi) ** 2),
         }
+        wm1 = raw["W"][0] - 1
+        wth = 3 * wm1 + s * raw["W"][1]
+        big = s >= 3.0
+        wm1 = np.where(big, -8 * g[11] / s**3, wm1)
+        raw["W"] = (np.where(big, 1 + wm1, raw["W"][0]),
+                    np.where(big, -8 * gu[11] * ixi / s**3 + 24 * g[11] / s**4, raw["W"][1]))
+        raw["Wm1"] = (wm1, raw["W"][1])
+        raw["Wth"] = (np.where(big, -8 * gu[11] * ixi / s**2, wth), raw["W"][1])
         pdg = g[2] / g[0]
         raw["PdG"] = (pdg, pdg * (gu[2] / g[2] - gu[0] / g[0]) * ixi)
+        raw["Ys"] = (g[9], gu[9] * ixi)
+        raw["Hm"] = (g[10], gu[10] * ixi)
     raw = {k: (np.array(v[0]), np.array(v[1])) for k, v in raw.items()}
     if far.any():
         x = 1.0 / s[far]
@@ -267,29 +337,42 @@ def eval_reference(xi_arr, u0, h, tv, td, lub, s_max, xi_min, farA, farM, farE, 
             raw[key][1][far] = -pref * dv * x2 * (0.5 if half else 1.0)
         Pd, dPd = raw["Pd"][0][far], raw["Pd"][1][far]
         Xd, dXd = raw["Xd"][0][far], raw["Xd"][1][far]
-        q = Pd / (3 * PI * s[far] * Xd)
-        raw["W"][0][far] = 1 - q
-        raw["W"][1][far] = -q * (dPd / Pd - dXd / Xd - 1 / s[far])
+        q, dq = _series_np(x, farw, 1.0)
+        raw["Wm1"][0][far] = -2 * x**3 * q
+        raw["W"][0][far] = 1 - 2 * x**3 * q
+        raw["W"][1][far] = 2 * x**4 * (3 * q + x * dq)
+        raw["Wth"][0][far] = 2 * x**4 * dq
         raw["PdG"][0][far] = Pd / Xd
         raw["PdG"][1][far] = Pd / Xd * (dPd / Pd - dXd / Xd)
+        y11 = 1 + fary[0] * x**6 + fary[1] * x**8
+        dy11 = -(6 * fary[0] * x**6 + 8 * fary[1] * x**8) * x
+        y12 = fary[2] * x + fary[3] * x**3 + fary[4] * x**7
+        dy12 = -(fary[2] * x + 3 * fary[3] * x**3 + 7 * fary[4] * x**7) * x
+        raw["Ys"][0][far], raw["Ys"][1][far] = y11 + y12, dy11 + dy12
+        raw["Hm"][0][far], raw["Hm"][1][far] = y11 - y12, dy11 - dy12
     (Xd, dXd), (Xs, dXs) = raw["Xd"], raw["Xs"]
     (Pd, dPd), (Ps, dPs) = raw["Pd"], raw["Ps"]
     (Qs, dQs), (Qd, dQd) = raw["Qs"], raw["Qd"]
     (Ts, dTs), (Td, dTd) = raw["Ts"], raw["Td"]
     W, dW = raw["W"]
+    Wm1 = raw["Wm1"][0]
+    Wth = raw["Wth"][0]
     G, dG = 1 / Xd, -dXd / Xd**2
     xs, dxs = 1 / Xs, -dXs / Xs**2
     f4, f8, t8 = 1 / (4 * PI), 1 / (8 * PI), 3 / (8 * PI)
     PdG, dPdG = raw["PdG"]
+    Ys, dYs = raw["Ys"]
+    Hm, dHm = raw["Hm"]
     vals = np.array([G, (xs + G) / 2, (xs - G) / 2, (Xs + Xd) / 2, (Xs - Xd) / 2,
                      (Ps + Pd) / 2 * f4, (Ps - Pd) / 2 * f4, -(Qs + Qd) / 2 * f8,
                      -(Qs - Qd) / 2 * f8, -(Ts + Td) / 2 * t8, -(Ts - Td) / 2 * t8, W,
-                     s / 2 * (1 - W), 3 * (W - 1) + s * dW, (Ps * xs + PdG) / 2 * f4,
-                     (Ps * xs - PdG) / 2 * f4])
+                     -s / 2 * Wm1, Wth, (Ps * xs + PdG) / 2 * f4,
+                     (Ps * xs - PdG) / 2 * f4, Hm, (Ys + Hm) / 2, (Ys - Hm) / 2, Wm1])
     ders = np.array([dG, (dxs + dG) / 2, (dxs - dG) / 2, (dXs + dXd) / 2, (dXs - dXd) / 2,
                      (dPs + dPd) / 2 * f4, (dPs - dPd) / 2 * f4, -(dQs + dQd) / 2 * f8,
                      -(dQs - dQd) / 2 * f8, -(dTs + dTd) / 2 * t8, -(dTs - dTd) / 2 * t8, dW,
-                     (1 - W) / 2 - s / 2 * dW, np.full(n, np.nan),
+                     -Wm1 / 2 - s / 2 * dW, np.full(n, np.nan),
                      (dPs * xs + Ps * dxs + dPdG) / 2 * f4,
-                     (dPs * xs + Ps * dxs - dPdG) / 2 * f4])
+                     (dPs * xs + Ps * dxs - dPdG) / 2 * f4, dHm, (dYs + dHm) / 2,
+                     (dYs - dHm) / 2, dW])
     return vals, ders

@@ -237,7 +237,8 @@ def legendre_m1(mu: np.ndarray, sin: np.ndarray, nmax: int):
     return T, Ts, dT
 
 
-def solve_transverse(s: float, N: int | None = None, qfactor: float = 3.0) -> dict[str, float]:
+def solve_transverse(s: float, N: int | None = None, qfactor: float = 3.0,
+                     extended: bool = False) -> dict[str, float]:
     """Transverse two-sphere problem at separation s: Y^A, Y^C and the torque-free mobilities.
 
     Lamb modes with angular dependence P_n^1(cos theta) (cos phi, cos phi, sin phi) for
@@ -251,23 +252,27 @@ def solve_transverse(s: float, N: int | None = None, qfactor: float = 3.0) -> di
     Returns Y11A, Y12A, Y11C, Y12C (JO normalisation: F1 = 6 pi mu a (Y11A U1 + Y12A U2),
     T1 = 8 pi mu a^3 (Y11C Omega1 + Y12C Omega2) for the perpendicular components), the
     torque-free mobilities y11a, y12a (U1 = (y11a F1 + y12a F2)/(6 pi mu a)) and the symmetry
-    defect of the 4x4 resistance matrix (reciprocal theorem, should be ~1e-12).
+    defect of the 4x4 resistance matrix (reciprocal theorem, should be ~1e-12).  The transverse
+    problems have only logarithmic lubrication singularities and are well conditioned, so
+    float64 suffices (``extended=True``: build in longdouble with residual refinement).
     """
     if not s > 2.0:
         raise ValueError(f"s must be > 2 for the Lamb solver, got s={s!r}")
     N = default_truncation(s) if N is None else int(N)
     Q = int(qfactor * N) + 16
     mu, w = gauss_legendre_ld(Q)
+    DT = LD if extended else np.float64
+    mu, w = mu.astype(DT), w.astype(DT)
     sin = np.sqrt(1 - mu * mu)
     T1, T1s, dT1 = legendre_m1(mu, sin, N)
-    sl = LD(s)
+    sl = DT(s)
     rho = sin
     zl = sl - mu
     r2 = np.sqrt(rho * rho + zl * zl)
     mu2 = zl / r2
     sin2 = rho / r2
     T2, T2s, dT2 = legendre_m1(mu2, sin2, N)
-    n = np.arange(N + 1, dtype=LD)[1:, None]
+    n = np.arange(N + 1, dtype=DT)[1:, None]
     rn = r2[None, :] ** (-n)  # r2^-n, n = 1..N
     rn1 = rn / r2[None, :]
     rn2 = rn1 / r2[None, :]
@@ -285,7 +290,7 @@ def solve_transverse(s: float, N: int | None = None, qfactor: float = 3.0) -> di
     vr = a_ * sin - c_ * mu
     vt = a_ * mu + c_ * sin
     vp = up
-    nn = np.arange(1, N + 1, dtype=LD)
+    nn = np.arange(1, N + 1, dtype=DT)
     Nn = 2 * nn * (nn + 1) / (2 * nn + 1)
     P1, P1s, dP1 = T1[1:], T1s[1:], dT1[1:]
 
@@ -300,9 +305,9 @@ def solve_transverse(s: float, N: int | None = None, qfactor: float = 3.0) -> di
         return np.concatenate([a, b, c])
 
     K = project(vr, vt, vp)  # (3N, 3N)
-    L = np.zeros((3 * N, 3 * N), dtype=LD)
+    L = np.zeros((3 * N, 3 * N), dtype=DT)
     for k in range(N):
-        kk = LD(k + 1)
+        kk = DT(k + 1)
         L[k, k] = (kk + 1) / (2 * (2 * kk - 1))
         L[k, N + k] = -(kk + 1)
         L[N + k, k] = (2 - kk) / (2 * kk * (2 * kk - 1))
@@ -313,10 +318,10 @@ def solve_transverse(s: float, N: int | None = None, qfactor: float = 3.0) -> di
     lum = sla.lu_factor(Mm.astype(float))
 
     def solve(M, lu, rhs):
-        x = sla.lu_solve(lu, rhs.astype(float)).astype(LD)
-        for _ in range(4):
+        x = sla.lu_solve(lu, rhs.astype(float)).astype(DT)
+        for _ in range(4 if extended else 1):
             dx = sla.lu_solve(lu, (rhs - M @ x).astype(float))
-            x = x + dx.astype(LD)
+            x = x + dx.astype(DT)
         return x
 
     def both(bc):
@@ -329,7 +334,7 @@ def solve_transverse(s: float, N: int | None = None, qfactor: float = 3.0) -> di
     # (0, 1, -cos)
     xT1, xT2 = both(project(sin, mu.copy(), -np.ones_like(mu)))
     xR1, xR2 = both(project(zero, np.ones_like(mu), -mu))
-    pi4, pi8 = 4 * LD(math.pi), 8 * LD(math.pi)
+    pi4, pi8 = 4 * DT(math.pi), 8 * DT(math.pi)
     A = lambda x: x[0]  # noqa: E731
     C_ = lambda x: x[2 * N]  # noqa: E731
     # 4x4 resistance, rows (F1x, L1y, F2x, L2y), columns (U1x, O1y, U2x, O2y); sphere 2's local
@@ -342,8 +347,14 @@ def solve_transverse(s: float, N: int | None = None, qfactor: float = 3.0) -> di
     ], dtype=float)
     M = np.linalg.inv(R)
     sixpi = 6 * math.pi
+    # mirror-symmetric subspaces: "-" (U2 = -U1, Omega2 = +Omega1: relative sliding, ln-singular)
+    # and "+" (U2 = U1, Omega2 = -Omega1: regular); 2x2 blocks [[FU, FO], [LU, LO]]
+    Rm = np.array([[R[0, 0] - R[0, 2], R[0, 1] + R[0, 3]], [R[1, 0] - R[1, 2], R[1, 1] + R[1, 3]]])
+    Rp = np.array([[R[0, 0] + R[0, 2], R[0, 1] - R[0, 3]], [R[1, 0] + R[1, 2], R[1, 1] - R[1, 3]]])
     return {
         "N": N,
+        "Rm_FU": Rm[0, 0], "Rm_FO": 0.5 * (Rm[0, 1] + Rm[1, 0]), "Rm_LO": Rm[1, 1],
+        "Rp_FU": Rp[0, 0], "Rp_FO": 0.5 * (Rp[0, 1] + Rp[1, 0]), "Rp_LO": Rp[1, 1],
         "Y11A": R[0, 0] / sixpi, "Y12A": R[0, 2] / sixpi,
         "Y11C": R[1, 1] / (8 * math.pi), "Y12C": R[1, 3] / (8 * math.pi),
         "Y11B": R[1, 0] / (4 * math.pi), "Y12B": R[1, 2] / (4 * math.pi),

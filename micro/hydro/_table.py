@@ -23,17 +23,21 @@ class Table:
     vals: np.ndarray
     ders: np.ndarray
     lub: np.ndarray
+    lub_t: np.ndarray
     s_max: float
     xi_min: float
     far_A: np.ndarray
     far_M: np.ndarray
     far_E: np.ndarray
     far_xa: np.ndarray
+    far_y: np.ndarray
+    far_w: np.ndarray
     meta: dict
 
     def kernel_args(self) -> tuple:
-        return (self.u0, self.h, self.vals, self.ders, self.lub, self.s_max, self.xi_min,
-                self.far_A, self.far_M, self.far_E, self.far_xa)
+        return (self.u0, self.h, self.vals, self.ders, self.lub, self.lub_t, self.s_max,
+                self.xi_min, self.far_A, self.far_M, self.far_E, self.far_xa, self.far_y,
+                self.far_w)
 
 
 @lru_cache(maxsize=4)
@@ -51,6 +55,7 @@ def load_table(path: str | os.PathLike | None = None) -> Table:
             return a
 
         return Table(path=str(p), u0=float(z["u0"]), h=float(z["h"]), vals=arr("vals"),
-                     ders=arr("ders"), lub=arr("lub"), s_max=float(z["s_max"]),
-                     xi_min=float(z["xi_min"]), far_A=arr("far_A"), far_M=arr("far_M"),
-                     far_E=arr("far_E"), far_xa=arr("far_xa"), meta=json.loads(str(z["meta"])))
+                     ders=arr("ders"), lub=arr("lub"), lub_t=arr("lub_t"),
+                     s_max=float(z["s_max"]), xi_min=float(z["xi_min"]), far_A=arr("far_A"),
+                     far_M=arr("far_M"), far_E=arr("far_E"), far_xa=arr("far_xa"),
+                     far_y=arr("far_y"), far_w=arr("far_w"), meta=json.loads(str(z["meta"])))

@@ -157,3 +157,35 @@ def test_lubrication_overlap_with_solver_outside_fit_range():
     g = _solver_basis(xi)
     for name, v in g.items():
         assert _lub_value(name, xi) == pytest.approx(v, abs=2e-8), name
+
+
+# Pecnut/Wilson resistance scalars (note 3.6, verbatim rows, 9 digits) at s = 3 and 4:
+# (Y11A, Y12A, |Y11B|, |Y12B|, Y11C, Y12C)
+PECNUT_Y = {
+    3.0: (1.09210175, -0.297175858, 0.0567464848, 0.185388140, 1.01798571, 0.0216646652),
+    4.0: (1.04330302, -0.204476858, 0.0203314200, 0.0981522764, 1.00422573, 0.00845802368),
+}
+
+
+@pytest.mark.parametrize("s", [3.0, 4.0])
+def test_transverse_solver_against_published_resistances(s):
+    out = _lamb.solve_transverse(s)
+    y11a, y12a, y11b, y12b, y11c, y12c = PECNUT_Y[s]
+    assert out["Y11A"] == pytest.approx(y11a, rel=2e-8)
+    assert out["Y12A"] == pytest.approx(y12a, rel=2e-8)
+    assert abs(out["Y11B"]) == pytest.approx(y11b, rel=2e-8)
+    assert abs(out["Y12B"]) == pytest.approx(y12b, rel=2e-8)
+    assert out["Y11C"] == pytest.approx(y11c, rel=2e-8)
+    # Y12C is small: Pecnut's absolute accuracy (~3e-10 here; converged in N, checked to N = 60)
+    assert out["Y12C"] == pytest.approx(y12c, abs=5e-10)
+    # reciprocal theorem: the 4x4 resistance matrix built from separate solves is symmetric
+    assert out["asym"] < 1e-12
+
+
+def test_transverse_mobility_against_wilson_code():
+    """Mobility y^a from Wilson's code (Pecnut midfield file, note 3.6): s = 2.1, 3, 4."""
+    for s, y11, y12 in ((2.1, 0.974064522, 0.417673571), (3.0, 0.998236742, 0.268565327),
+                        (4.0, 0.999716298, 0.195313979)):
+        out = _lamb.solve_transverse(s)
+        assert out["y11a"] == pytest.approx(y11, rel=1e-8)
+        assert out["y12a"] == pytest.approx(y12, rel=1e-8)

@@ -292,3 +292,43 @@ def test_continuity_at_region_boundaries():
         for k in ("X11A", "X11P", "X12Q", "T11Q", "T12Q", "W", "G"):
             a, b = getattr(f, k)
             assert a == pytest.approx(b, rel=2e-9), (k, xb)
+
+
+def test_transverse_mobility_h():
+    """H = y11a - y12a: tabulated values of Wilson's code (note 2.2, 6 digits), Batchelor's far
+    field H = 1 - 3/(4s) - 1/(2s^3) + O(s^-6), and a finite contact limit approached like 1/ln."""
+    s = np.array([2.025, 2.1, 2.5, 3.0, 4.0, 4.5])
+    f = two_sphere_functions(s, derivatives=True)
+    ref = [0.511379, 0.556391, 0.661412, 0.729671, 0.804402, 0.827709]
+    assert f.H == pytest.approx(ref, abs=1.5e-6)
+    far = np.array([12.0, 19.0, 21.0, 50.0])
+    g = two_sphere_functions(far)
+    # (y11a's s^-8 coefficient -5/4 is measured from the solver, see docs/hydro.md)
+    assert g.H == pytest.approx(1 - 0.75 / far - 0.5 / far**3 - (17 / 16) * far**-6
+                                - 1.25 * far**-8, abs=2e-9)
+    ys = 1 + 0.75 / far + 0.5 / far**3 - (17 / 16) * far**-6 - 1.25 * far**-8
+    assert np.all(np.abs(g.y11a + g.y12a - ys) < 2e-9)
+    near = two_sphere_functions(2 + np.array([1e-3, 1e-5, 1e-7, 1e-9]))
+    assert np.all(np.diff(near.H) < 0) and np.all(near.H > 0.38)
+    assert np.all(near.y11a > near.y12a)
+    # d/ds by central differences
+    h = 1e-6
+    fd = (two_sphere_functions(s + h).H - two_sphere_functions(s - h).H) / (2 * h)
+    assert f.dH_ds == pytest.approx(fd, rel=1e-6)
+
+
+def test_w_minus_1_and_divergence_far_field():
+    """W - 1 and W_thesis without cancellation: far-field series W - 1 = -2 s^-3 - 10 s^-6 - ...
+    (series division of the exact JO series) and W_thesis = s^-2 d/ds[s^3 (W - 1)] = 30 s^-6."""
+    s = np.array([5.0, 10.0, 19.0, 21.0, 100.0, 1e4])
+    f = two_sphere_functions(s)
+    q = f.W_minus_1 * s**3
+    ref = -2 - 10 / s**3 - 5 / s**5 - 50 / s**6
+    assert np.all(np.abs(q / ref - 1) < 2e-4 * (5 / s) ** 4 + 1e-12)
+    assert f.W_thesis[2:] == pytest.approx(30 / s[2:] ** 6, rel=0.2)
+    assert f.W_thesis[-2:] == pytest.approx(30 / s[-2:] ** 6, rel=1e-3)
+    assert f.W_minus_1 == pytest.approx(f.W - 1, abs=1e-15)
+    # continuity of W_thesis across s = 3 (branch switch) and s = 20
+    g = two_sphere_functions([3 - 1e-12, 3 + 1e-12, 20 - 1e-11, 20 + 1e-11])
+    assert g.W_thesis[0] == pytest.approx(g.W_thesis[1], rel=1e-7)
+    assert g.W_thesis[2] == pytest.approx(g.W_thesis[3], rel=1e-4)
