@@ -216,3 +216,36 @@ def test_cli_dask_localcluster_and_errors(tmp_path):
     bad.write_text(yaml.safe_dump({**SMALL, "numerics": {"hydrodynamics": "none"}}))
     out = _cli([str(bad)])
     assert out.returncode == 2 and "numerics.r_max: missing required key" in out.stderr
+
+
+def test_shipped_dilute_small(tmp_path):
+    """cases/sweeps/dilute_small.yaml as shipped (output redirected): every cell valid and
+    equal to the closed-form scaled no-HI closure to 1e-6 at the nodes."""
+    raw = yaml.safe_load((ROOT / "cases" / "sweeps" / "dilute_small.yaml").read_text())
+    raw["output"] = {"table": str(tmp_path / "dilute_small.h5")}
+    spec = sw.load_spec(raw, base_dir=tmp_path)
+    with cf.ThreadPoolExecutor(2) as ex:
+        rep = sw.run_sweep(spec, ex, progress=False)
+    assert rep.points_done == rep.points_total == 226 and rep.table_valid == [364, 364]
+    t = ClosureTable.read(spec.table)
+    phi, pe = np.meshgrid(t.axes["phi"], t.axes["pe"], indexing="ij")
+    np.testing.assert_allclose(t.values["kappa_P"], kappa_p_scaled_nohi(phi, pe), rtol=1e-6)
+
+
+def test_bhat_axis_with_hydrodynamics(tmp_path):
+    """A dilute sweep with HI over (b̂, Pe) assembles the raw O(phi_b^2) table on those axes;
+    each cell is its own point's result (kappa_total = B + P + E)."""
+    spec = sw.load_spec({**SMALL, "grid": {"bhat": [1.01, 1.5], "pe": [-10.0, 0.0]},
+                         "numerics": {"hydrodynamics": "full", "r_max": 1000.0}},
+                        base_dir=tmp_path)
+    with cf.ThreadPoolExecutor(2) as ex:
+        rep = sw.run_sweep(spec, ex, progress=False)
+    assert rep.points_done == 4
+    t = ClosureTable.read(spec.table)
+    assert t.axis_names == ("bhat", "pe") and t.source == "dilute" and t.valid.all()
+    for p in spec.points():
+        r = json.loads(spec.point_path(p.key).read_text())["result"]
+        i = spec.grid["bhat"].index(p.params["bhat"])
+        j = spec.grid["pe"].index(p.params["pe"])
+        assert t.values["kappa_total"][i, j] == r["kappa_total"]
+        assert r["kappa_total"] == pytest.approx(r["kappa_B"] + r["kappa_P"] + r["kappa_E"])
