@@ -98,8 +98,8 @@ def test_needs_on_shortened_shipped_case(tmp_path):
 
     The table (low fidelity) reproduces the analytic scaled-nohi closure at the visits to 3 %
     (measured 2.9 % on the full case; the largest errors sit just above the D_hat kink at
-    phi = 0.3, between the phi nodes 0.3 and 0.4 of the low-fidelity grid).  A BD spec for the same visits cannot reach
-    Pe = 0 (BD needs |Pe| >= 1e-3) and reports the gap."""
+    phi = 0.3, between the phi nodes 0.3 and 0.4 of the low-fidelity grid).  A BD spec for
+    the same visits cannot reach Pe = 0 (BD needs |Pe| >= 1e-3) and reports the gap."""
     raw = yaml.safe_load(SHIPPED.read_text())
     raw["numerics"].update(cells=80, n_outputs=2)
     raw["end"] = {"compression_ratio": 0.98}
