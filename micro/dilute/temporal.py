@@ -46,6 +46,8 @@ __all__ = [
     "shear_contact_laplace_nohi",
     "pressure_autocorrelation_integral_nohi",
     "TemporalResult",
+    "laplace_bulk_viscosity",
+    "scaled_pressure_autocorrelation",
 ]
 
 
@@ -230,3 +232,66 @@ def temporal_response_nohi(tau: np.ndarray) -> TemporalResult:
                               scaled_pressure_autocorrelation_nohi(t)),
                           shear_autocorrelation=np.atleast_1d(scaled_shear_autocorrelation_nohi(t)),
                           contact_step_response=np.atleast_1d(contact_step_response_nohi(t)))
+
+
+# ---------------------------------------------------------------------------------------------
+# any hydrodynamics: numerical inversion of the solver's Laplace-domain bulk viscosity
+# ---------------------------------------------------------------------------------------------
+def laplace_bulk_viscosity(s: complex, bhat: float | None = None, hydrodynamics: str = "full",
+                           n_points: int = 1400, r_max: float = 1e6,
+                           eps: float | None = None, richardson: bool = True) -> complex:
+    """κᴮ(s) + κᴾ(s) per φ_b² (units of η): eq. 3.4 with iα → s (complex, |arg s| < π).
+
+    The same finite-volume operator as :func:`micro.dilute.oscillatory_response` with the
+    reaction −s and the far-field flux of f ∝ e^{−√s ρ}/ρ.  The α-independent κᴱ is excluded
+    (it is instantaneous: a δ(τ) in the autocorrelation).
+    """
+    from micro.dilute._operator import assemble, hydro_on_grid, make_grid, solve_tridiagonal
+    from micro.dilute._pairhydro import pair_hydro
+
+    if richardson:
+        k1 = laplace_bulk_viscosity(s, bhat, hydrodynamics, n_points, r_max, eps, False)
+        k2 = laplace_bulk_viscosity(s, bhat, hydrodynamics, 2 * n_points - 1, r_max, eps, False)
+        return (4.0 * k2 - k1) / 3.0
+    hyd = pair_hydro(hydrodynamics, bhat)
+    if eps is None:
+        eps = 5e-6 if hyd.mode == "none" else 0.05 * min((hyd.bhat - 1.0) / hyd.bhat, 1e-4)
+    grid = make_grid(n_points, r_max, eps)
+    h = hydro_on_grid(grid, hyd)
+    s = complex(s)
+    gamma = -(np.sqrt(s) + 1.0 / grid.rho_f[-1])
+    lower, diag, upper, rhs = assemble(grid, h, 0.0, complex(gamma))
+    f = solve_tridiagonal(lower, diag - s * grid.vol, upper, rhs.astype(complex))
+    b = hyd.prefactor_bhat
+    k = -(3.0 / b) * h.W_f[0] * f[0]
+    if hyd.mode == "full":
+        S = grid.rho_f**2 * h.vp_f
+        k += -(3.0 / (8.0 * b)) * np.sum(f * np.diff(S))
+    return complex(k)
+
+
+def scaled_pressure_autocorrelation(tau: float, bhat: float | None = None,
+                                    hydrodynamics: str = "full", dps: int = 15,
+                                    n_points: int = 1400) -> float:
+    """C̄ᴾ(τ) = (4/9) L⁻¹{(κᴮ + κᴾ)(s)/ηφ_b²}(τ) (eq. 3.31) for any b̂, numerical inversion.
+
+    mpmath's de Hoog method at 15 digits (the transform is known to double precision only;
+    Talbot/Cohen at higher working precision amplify that noise): ~1e-5 relative accuracy,
+    measured against eq. 3.32 without HI.
+
+    Without HI it reproduces eq. 3.32 (tested); with HI it stays finite as τ → 0
+    (§3.5), tending to (4/9) lim s(κᴮ+κᴾ)(s) = (4/9)·3π b̂² K′(∞) (per the K′ normalisation of
+    :mod:`micro.dilute.oscillatory`).  τ = t·2D/b² with D the single-sphere diffusivity.
+    """
+    import mpmath as mp
+
+    if not (np.isfinite(tau) and tau > 0):
+        raise ValueError(f"tau must be finite and > 0 (got {tau!r})")
+
+    def fun(s):
+        return mp.mpc(laplace_bulk_viscosity(complex(s), bhat=bhat, hydrodynamics=hydrodynamics,
+                                             n_points=n_points))
+
+    with mp.workdps(dps):
+        val = mp.invertlaplace(fun, tau, method="dehoog")
+    return float((4.0 / 9.0) * mp.re(val))

@@ -155,3 +155,27 @@ def test_thesis_constants_full():
     assert d["K_inf"]["thesis_kernel"] == pytest.approx(0.56, rel=0.05)
     assert d["thickening_minimum_thesis_kernel"]["abs_pe"] == pytest.approx(0.61, rel=0.1)
     assert d["kappa_imag_reduced_peak_alpha"]["full_hi"] == pytest.approx(0.25, rel=0.05)
+
+
+def test_high_frequency_asymptotics_with_hi():
+    from micro.dilute.oscillatory import (
+        f_contact_high_frequency_full_hi,
+        f_contact_high_frequency_mild_hi,
+        oscillatory_response,
+    )
+
+    # eq. 3.43 (1/alpha << delta << 1) with the accurate c0 = 5.0309 of micro.hydro: the
+    # relative error shrinks as delta -> 0 (O(delta ln delta) lubrication corrections)
+    e3 = abs(oscillatory_response(1e6, bhat=1 + 1e-3).f_contact
+             / f_contact_high_frequency_mild_hi(1e6, 1 + 1e-3, c0=5.0309) - 1)
+    e4 = abs(oscillatory_response(1e8, bhat=1 + 1e-4).f_contact
+             / f_contact_high_frequency_mild_hi(1e8, 1 + 1e-4, c0=5.0309) - 1)
+    assert e4 < e3 < 0.02
+    # eqs 3.50-3.51 (delta << 1/alpha << 1): Re(alpha f(2)) -> -3 pi/2 and
+    # Im(alpha f(2)) grows by 3 ln 10 per decade (the O(1) constant is not meaningful: the
+    # thesis treats W as constant in the layer)
+    f4 = oscillatory_response(1e4, bhat=1 + 1e-9).f_contact * 1e4
+    f5 = oscillatory_response(1e5, bhat=1 + 1e-9).f_contact * 1e5
+    assert abs(f5.real / (-1.5 * np.pi) - 1) < abs(f4.real / (-1.5 * np.pi) - 1) < 0.03
+    assert (f5.imag - f4.imag) == pytest.approx(3 * np.log(10), rel=0.05)
+    assert f_contact_high_frequency_full_hi(1e4).real * 1e4 == pytest.approx(-1.5 * np.pi)

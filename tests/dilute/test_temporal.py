@@ -66,3 +66,26 @@ def test_step_response_limits():
 def test_invalid_tau():
     with pytest.raises(ValueError):
         scaled_pressure_autocorrelation_nohi(-1.0)
+
+
+def test_pressure_autocorrelation_by_numerical_inversion():
+    from micro.dilute.temporal import scaled_pressure_autocorrelation
+
+    for t in (0.01, 1.0, 100.0):
+        assert scaled_pressure_autocorrelation(t, hydrodynamics="none") == pytest.approx(
+            scaled_pressure_autocorrelation_nohi(t), rel=1e-4)
+
+
+def test_pressure_autocorrelation_with_hi_is_finite_at_short_times():
+    pytest.importorskip("micro.hydro")
+    from micro.dilute.oscillatory import bulk_modulus_high_frequency
+    from micro.dilute.temporal import scaled_pressure_autocorrelation
+
+    try:
+        c = scaled_pressure_autocorrelation(1e-4, bhat=1 + 1e-6)
+    except RuntimeError:
+        pytest.skip("micro.hydro table unavailable")
+    # C(0+) = (4/9) lim s kappa(s) = (4/9) 3 pi K'(inf)  (K' in kT/a^3 per phi_b^2, bhat ~ 1)
+    c0 = 4.0 / 9.0 * 3 * np.pi * bulk_modulus_high_frequency(1 + 1e-6)
+    assert c == pytest.approx(c0, rel=0.03)
+    assert c < c0
