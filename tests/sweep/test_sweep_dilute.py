@@ -249,3 +249,47 @@ def test_bhat_axis_with_hydrodynamics(tmp_path):
         j = spec.grid["pe"].index(p.params["pe"])
         assert t.values["kappa_total"][i, j] == r["kappa_total"]
         assert r["kappa_total"] == pytest.approx(r["kappa_B"] + r["kappa_P"] + r["kappa_E"])
+
+
+@pytest.mark.slow
+def test_existing_dask_scheduler(tmp_path):
+    """An existing cluster (`dask scheduler` + `dask worker` processes on localhost), reached
+    with --scheduler-file and with --scheduler ADDRESS; tables identical to the local run."""
+    sched_file = tmp_path / "sched.json"
+    env = subprocess_env()
+    procs = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler",
+                               "--scheduler-file", str(sched_file), "--port", "0",
+                               "--dashboard-address", ":0", "--no-show"], env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    try:
+        t0 = time.monotonic()
+        while not sched_file.exists() and time.monotonic() - t0 < 60:
+            time.sleep(0.2)
+        procs.append(subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker",
+                                       "--scheduler-file", str(sched_file), "--nthreads", "1",
+                                       "--nworkers", "2", "--no-dashboard"], env=env,
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        small = {**SMALL, "grid": {"phi": [0.1, 0.5], "pe": [-10.0, -1.0, 0.0]}}
+        a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+        for p in (a, b):
+            p.write_text(yaml.safe_dump({**small, "output": {"table": f"{p.stem}.h5"}}))
+        out = _cli([str(a), "--scheduler-file", str(sched_file), "--json"])
+        assert out.returncode == 0, out.stderr
+        rep = json.loads(out.stdout)
+        assert rep["points_done"] == rep["points_total"] == 5
+        addr = json.loads(sched_file.read_text())["address"]
+        assert addr in rep["executor"]
+        out = _cli([str(b), "--scheduler", addr, "--json"])
+        assert out.returncode == 0, out.stderr
+        local = sw.load_spec(small, base_dir=tmp_path / "local")
+        sw.run_sweep(local, None, max_workers=1, progress=False)
+        ref = ClosureTable.read(local.table)
+        for p in (a, b):
+            assert_same_table(ClosureTable.read(sw.load_spec(p).table), ref)
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                p.kill()
