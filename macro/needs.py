@@ -16,6 +16,7 @@ Region and grid
 ---------------
 * φ: [φ_min − m_φ, φ_max + m_φ] clipped to [0, φ_cap] (φ_cap = 0.635 for ``dilute``: the
   scaled map diverges at random close packing 0.64; ``bd``: 0.6, where compression jams).
+  Visits beyond the cap are reported as uncovered (see below).
   Nodes are uniform in s = −ln(1 − φ/0.64), which is ≈ φ/0.64 for dilute φ and logarithmic in
   the gap to packing, where the closures diverge; the region's end points are nodes.
 * Pe (negative in compression): visits with Pe < 0 set [Pe_min·(1 + m_Pe), Pe_hi], with
@@ -149,9 +150,9 @@ def region_from_visits(visited: Any, source: str = "dilute", phi_margin: float =
         raise ValueError(f"pe_margin={pe_margin} outside the allowed range [0, 10]")
     phi, pe = v[:, 0], v[:, 1]
     cap = PHI_CAP[source]
-    if phi.max() > cap:
-        raise ValueError(f"the scene visits phi={phi.max():.6g} above the {source} sweep's "
-                         f"limit {cap}; allowed range [0, {cap}]")
+    if phi.min() >= cap:
+        raise ValueError(f"the scene visits only phi >= {phi.min():.6g}, above the {source} "
+                         f"sweep's limit {cap}; allowed range [0, {cap}]")
     lo = max(0.0, float(phi.min()) - phi_margin)
     hi = min(cap, float(phi.max()) + phi_margin)
     if source == "bd":
@@ -438,8 +439,6 @@ def needs(case_path: str | os.PathLike, out: str | os.PathLike, *, source: str =
                       case=os.path.relpath(case_path.resolve(), out.resolve().parent),
                       numerics=numerics, n_phi=n_phi, n_pe=n_pe, pe_floor=pe_floor)
     ok, msg = region_contains(spec["grid"], visited)
-    if not ok and source == "dilute":
-        raise RuntimeError(f"internal error: the spec misses visits: {msg}")
     uncovered = 0 if ok else int(np.count_nonzero(_outside(spec["grid"], visited)))
     header = (f"Sweep spec written by `python -m macro needs {case_path}`.\n"
               f"Run it: python -m micro sweep {out}\n"
@@ -533,9 +532,10 @@ def main(argv: list[str] | None = None) -> int:
               f"analytic closure as explicit fallback there")
     if res.uncovered:
         print(f"  note: the {args.source} grid cannot cover {res.uncovered} compressive visits "
-              f"({res.uncovered_message}); BD needs |Pe| >= 1e-3 (the Pe -> 0 limit needs "
-              f"Green-Kubo, not in this version); the rerun case keeps the analytic closure "
-              f"as explicit fallback there")
+              f"({res.uncovered_message}): phi is capped at {PHI_CAP[args.source]} for "
+              f"{args.source}, and BD needs |Pe| >= 1e-3 (the Pe -> 0 limit is a Green-Kubo "
+              f"quantity, not swept in this version); the rerun case keeps the analytic "
+              f"closure as explicit fallback there")
     g = res.spec["grid"]
     print(f"region phi [{r.phi[0]:.4g}, {r.phi[1]:.4g}] x Pe [{r.pe[0]:.4g}, {r.pe[1]:.4g}] "
           f"-> {len(g['phi'])} x {len(g['pe'])} grid, fidelity {res.spec['fidelity']}")

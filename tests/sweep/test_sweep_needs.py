@@ -53,6 +53,10 @@ def test_region_grid_and_spec_roundtrip(tmp_path):
     assert not nd.region_contains({"phi": [0.35, 0.6], "pe": [-3, 0]}, visits)[0]
     with pytest.raises(ValueError, match="above the dilute sweep's limit"):
         nd.region_from_visits([[0.639, -1.0]], "dilute")
+    rc = nd.region_from_visits(visits, "bd")                 # visits up to 0.62 > 0.6
+    assert rc.phi[1] == 0.6
+    gc = nd.build_spec(rc, "bd", "low", table="b.h5", name="b")["grid"]
+    assert not nd.region_contains(gc, visits)[0]             # reported, not hidden
     with pytest.raises(ValueError, match="never compresses"):
         nd.region_from_visits([[0.3, 0.0]], "dilute")
 
