@@ -49,6 +49,32 @@ def run() -> dict:
                              "err_f_contact": abs(r.f_contact / ref - 1),
                              "err_kappa_total": abs(r.kappa_total / refk - 1),
                              "wall_s": t})
+    # stretching: this package's eps vs the thesis's eq. 2.39 (z = ln Y is u = ln(x + eps_th)
+    # up to a constant, eps_th = 2(beta - 1)/beta)
+    stretch = []
+    for mode, b, pe in (("none", None, -1e3), ("full", 1 + 1e-6, -1e3), ("full", 1.1, -10.0),
+                        ("full", 1 + 1e-3, -1e3)):
+        eps_pe = 1.0 / abs(pe)
+        if mode == "none":
+            beta = 1 + eps_pe**1.5
+        elif b - 1 < 0.1 * eps_pe:
+            beta = b
+        elif b - 1 < 1:
+            beta = 1 + eps_pe * (b - 1)
+        else:
+            beta = 1 + eps_pe**1.5
+        eps_th = 2 * (beta - 1) / beta
+        if mode == "none":
+            ref = -3 * f_contact_nohi_steady(pe)
+        else:
+            ref = steady_compression(pe, bhat=b, points_per_decade=640).kappa_total
+        for label, eps in (("package", None), ("thesis 2.39", eps_th)):
+            for ppd in (10, 20, 40):
+                r = steady_compression(pe, bhat=b, hydrodynamics=mode, eps=eps,
+                                       points_per_decade=ppd, richardson=False)
+                stretch.append({"case": f"{mode} bhat={b} Pe={pe:g}", "eps_rule": label,
+                                "eps": r.eps, "points": r.grid_points,
+                                "err_kappa_total": abs(r.kappa_total / ref - 1)})
     # kappa(Pe) curve of 50 points, cold hydro cache for a new bhat
     from micro.dilute import _operator
 
@@ -62,7 +88,8 @@ def run() -> dict:
     t0 = time.perf_counter()
     steady_compression(-3.0, bhat=1.0 + 7.7e-3, keep_profile=False)
     cold = time.perf_counter() - t0
-    return {"rows": rows, "kappa_curve_50_points_full_hi_s": curve, "cold_single_solve_s": cold}
+    return {"rows": rows, "kappa_curve_50_points_full_hi_s": curve, "cold_single_solve_s": cold,
+            "stretching": stretch}
 
 
 def main() -> None:
@@ -79,6 +106,10 @@ def main() -> None:
     print(f"50-point kappa(Pe) curve with HI (cold hydro cache): "
           f"{res['kappa_curve_50_points_full_hi_s']:.2f} s; one cold solve (new bhat): "
           f"{1e3 * res['cold_single_solve_s']:.1f} ms")
+    print("\nstretching rule (no Richardson): error of kappa_total")
+    for r in res["stretching"]:
+        print(f"  {r['case']:32s} {r['eps_rule']:12s} eps={r['eps']:9.2e} "
+              f"points={r['points']:5d} err={r['err_kappa_total']:9.1e}")
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(res, fh, indent=1)
