@@ -15,6 +15,7 @@ from micro.dilute.analytic import (
     f_nohi_steady_large_pe,
     reduced_oscillatory_nohi,
 )
+from micro.dilute.oscillatory import OscillatoryResult, oscillatory_curve, oscillatory_response
 from micro.dilute.steady import (
     LinearResponseResult,
     SteadyCompressionResult,
@@ -22,14 +23,24 @@ from micro.dilute.steady import (
     linear_response,
     steady_compression,
 )
+from micro.dilute.stress import osmotic_pressure_equilibrium
 from micro.dilute.temporal import (
     contact_step_response_nohi,
+    scaled_pressure_autocorrelation,
     scaled_pressure_autocorrelation_nohi,
     scaled_shear_autocorrelation_nohi,
 )
+from micro.dilute.transient import TransientResult, transient_compression
 
 __all__ = [
     "LinearResponseResult",
+    "OscillatoryResult",
+    "TransientResult",
+    "oscillatory_curve",
+    "oscillatory_response",
+    "osmotic_pressure_equilibrium",
+    "scaled_pressure_autocorrelation",
+    "transient_compression",
     "SteadyCompressionResult",
     "contact_step_response_nohi",
     "f_contact_nohi_steady",
