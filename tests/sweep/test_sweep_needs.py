@@ -124,3 +124,23 @@ def test_needs_on_shipped_case_full(tmp_path):
     """The shipped case unmodified (about a minute on a loaded 2-core machine)."""
     _, rel, run = _check_case_flow(tmp_path, SHIPPED)
     assert rel.max() < 0.03, rel.max()
+
+
+def test_case_stops_when_table_misses_its_region(tmp_path):
+    """A case whose table does not cover its region stops with a message naming the region and
+    the commands that fill it (the check is macro's; the table here is a real sweep's)."""
+    from macro import ClosureCoverageError, load_case, run_case
+
+    spec = sw.load_spec({"source": "dilute", "grid": {"phi": [0.35, 0.6], "pe": [-0.1, 0.0]},
+                         "numerics": {"hydrodynamics": "none", "r_max": 1000.0},
+                         "output": {"table": "narrow.h5"}}, base_dir=tmp_path)
+    with cf.ThreadPoolExecutor(1) as ex:
+        sw.run_sweep(spec, ex, progress=False)
+    raw = yaml.safe_load(SHIPPED.read_text())
+    raw["closures"] = {"bulk_viscosity": {"table": "narrow.h5", "quantity": "kappa_P"}}
+    raw["model"]["baseline"] = False
+    (tmp_path / "case.yaml").write_text(yaml.safe_dump(raw))
+    with pytest.raises(ClosureCoverageError) as exc:
+        run_case(load_case(tmp_path / "case.yaml"), progress=False)
+    msg = str(exc.value)
+    assert "phi in [0.3" in msg and "macro needs" in msg and "micro sweep" in msg
