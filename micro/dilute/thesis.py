@@ -84,6 +84,15 @@ def thesis_constants(quick: bool = False) -> dict:
                           "cross_term": v0["difference_cross_term"],
                           "simulations_phi_0.05_0.1": "ASDB-nf 9.16, 8.67; SD 9.6, 8.3"}
     out["kappa_E_pe0"] = {"thesis": 1.57, "value": r0.kappa_E}
+    # b̂ → 1: values at b̂ − 1 = 1e-6, 1e-8, 1e-9 (κᴮ, κᴱ, f(2) converge like (b̂ − 1) ln(b̂ − 1))
+    lim = {}
+    for d in (1e-6, 1e-8, 1e-9):
+        a, c = steady_compression(0.0, bhat=1 + d), steady_compression(-1e4, bhat=1 + d)
+        lim[f"{d:g}"] = {"pe0": [a.f_contact, a.kappa_B, a.kappa_P, a.kappa_E],
+                         "pe_-1e4": [c.f_contact, c.kappa_B, c.kappa_P, c.kappa_E,
+                                     c.kappa_total]}
+    out["bhat_to_1"] = {"columns": "f_contact, kappa_B, kappa_P, kappa_E[, total]",
+                        "values": lim}
     out["f_contact_pe0"] = {"value": r0.f_contact}
     out["f_contact_pe_inf"] = {"thesis": -2.75, "value": rinf.f_contact, "pe": -1e4}
     out["kappa_total_pe_inf"] = {"thesis": 5.03, "value": rinf.kappa_total,
