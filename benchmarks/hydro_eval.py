@@ -37,14 +37,20 @@ def bench_speed(n: int) -> dict:
     s = 2 + 10 ** rng.uniform(-7, 2, n)
     two_sphere_functions(s[:10], derivatives=True)  # compile / load
     out = {}
-    for der in (False, True):
+    cases = {"all 20 functions": {}, "all + derivatives": {"derivatives": True},
+             "G, W": {"names": ("G", "W")},
+             "G, W, W_thesis, B + derivatives": {"names": ("G", "W", "W_thesis",
+                                                           "brownian_pressure"),
+                                                 "derivatives": True}}
+    for label, kw in cases.items():
         best = math.inf
         for _ in range(3):
             t = time.perf_counter()
-            two_sphere_functions(s, derivatives=der)
+            two_sphere_functions(s, **kw)
             best = min(best, time.perf_counter() - t)
-        out["derivatives" if der else "values"] = best
-    return {"n": n, "seconds": out}
+        out[label] = best
+    return {"n": n, "seconds": out, "numba_threads": int(os.environ.get("NUMBA_NUM_THREADS", 0))
+            or None, "load_average": list(os.getloadavg())}
 
 
 def _cheb_reference(z, xi):
@@ -137,8 +143,9 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     res = {"speed": bench_speed(a.n), "accuracy": bench_accuracy(a.h)}
     sp = res["speed"]
-    print(f"evaluation of {sp['n']:,} separations: {sp['seconds']['values']:.4f} s (values), "
-          f"{sp['seconds']['derivatives']:.4f} s (with derivatives)")
+    print(f"evaluation of {sp['n']:,} separations (load average {sp['load_average'][0]:.1f}):")
+    for k, v in sp["seconds"].items():
+        print(f"  {k:34s} {v:8.4f} s")
     print(f"{'h':>7s} {'points':>7s} {'bytes':>8s} {'X11A':>9s} {'X12A':>9s} {'G':>9s} "
           + " ".join(f"{n:>8s}" for n in _basis.NAMES))
     for r in res["accuracy"]:

@@ -132,9 +132,10 @@ class TwoSphereFunctions:
         """Plain dict of lists (``json_safe``: non-finite values become ``None``)."""
         out = {}
         for f in fields(self):
-            if f.name == "derivatives":
+            v = getattr(self, f.name)
+            if f.name == "derivatives" or v is None:
                 continue
-            out[f.name] = _tolist(getattr(self, f.name), json_safe)
+            out[f.name] = _tolist(v, json_safe)
         if self.derivatives is not None:
             for k, v in self.derivatives.items():
                 out[k] = _tolist(v, json_safe)
@@ -160,8 +161,8 @@ def _validate_s(s) -> np.ndarray:
     return arr
 
 
-def two_sphere_functions(s, derivatives: bool = False, table: str | None = None
-                         ) -> TwoSphereFunctions:
+def two_sphere_functions(s, derivatives: bool = False, table: str | None = None,
+                         names=None) -> TwoSphereFunctions:
     """Evaluate every two-sphere function at separations ``s`` (= r/a, array-like, >= 2).
 
     Parameters
@@ -173,6 +174,10 @@ def two_sphere_functions(s, derivatives: bool = False, table: str | None = None
         Also return d/ds of every function (``f.dG_ds``, ``f.dW_ds``, ...; not W_thesis).
     table : str, optional
         Path of an alternative table file (default: the packaged one).
+    names : sequence of str, optional
+        Compute only these fields (e.g. ``("G", "W")``); the others are ``None``.  For large
+        arrays the cost is dominated by writing the outputs (19 arrays of len(s), twice with
+        derivatives), so asking for what is needed is several times faster.
 
     Returns
     -------
@@ -190,20 +195,28 @@ def two_sphere_functions(s, derivatives: bool = False, table: str | None = None
     contact = flat == 2.0
     work = np.where(contact, 1e-150, flat - 2.0)
     tab = load_table(table)
-    vals, ders = eval_kernel(work, *tab.kernel_args())
-    res = {name: vals[i] for i, name in enumerate(OUT_NAMES)}
-    dres = {f"d{name}_ds": ders[i] for i, name in enumerate(OUT_NAMES)
-            if name not in ("W_thesis", "W_minus_1")}
+    if names is None:
+        sel_names = OUT_NAMES
+    else:
+        sel_names = tuple(dict.fromkeys(names))
+        bad = [k for k in sel_names if k not in OUT_NAMES]
+        if bad:
+            raise ValueError(f"names: unknown function(s) {bad}; allowed {list(OUT_NAMES)}")
+    sel = np.array([OUT_NAMES.index(k) for k in sel_names], dtype=np.int64)
+    vals, ders = eval_kernel(work, *tab.kernel_args(), sel, bool(derivatives))
+    res = {name: vals[i] for i, name in enumerate(sel_names)}
+    dres = ({f"d{name}_ds": ders[i] for i, name in enumerate(sel_names)
+             if name not in ("W_thesis", "W_minus_1")} if derivatives else {})
     if contact.any():
-        res["G"][contact] = 0.0
-        res["W"][contact] = 0.0
-        res["W_minus_1"][contact] = -1.0
-        res["brownian_pressure"][contact] = 1.0
-        for k, sg in _CONTACT_INF.items():
-            res[k][contact] = sg * np.inf
+        fixed = {"G": 0.0, "W": 0.0, "W_minus_1": -1.0, "brownian_pressure": 1.0}
+        fixed.update({k: sg * np.inf for k, sg in _CONTACT_INF.items()})
+        for k, v in fixed.items():
+            if k in res:
+                res[k][contact] = v
         for k, sg in _CONTACT_DINF.items():
-            dres[k][contact] = sg * np.inf
-    out = {k: v.reshape(shape) for k, v in res.items()}
+            if k in dres:
+                dres[k][contact] = sg * np.inf
+    out = {k: (res[k].reshape(shape) if k in res else None) for k in OUT_NAMES}
     dout = {k: v.reshape(shape) for k, v in dres.items()} if derivatives else None
     return TwoSphereFunctions(s=arr.copy(), derivatives=dout, **out)
 
@@ -242,7 +255,7 @@ def relative_expansion_velocity(r, bhat: float = 1.0, derivative: bool = False,
         bad = float(r[~np.isfinite(s) | (s < 2.0)].ravel()[0])
         raise ValueError(f"r must satisfy r*bhat >= 2 (allowed range [{2.0 / bhat!r}, inf) for "
                          f"bhat={bhat!r}); got r={bad!r}")
-    f = two_sphere_functions(s, derivatives=derivative, table=table)
+    f = two_sphere_functions(s, derivatives=derivative, table=table, names=("W", "W_minus_1"))
     v = r * f.W_minus_1
     if not derivative:
         return v

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 OUT_NAMES = ("G", "x11a", "x12a", "X11A", "X12A", "X11P", "X12P", "X11Q", "X12Q", "T11Q",
              "T12Q", "W", "brownian_pressure", "W_thesis", "XPxa_self", "XPxa_cross", "H", "y11a",
@@ -29,7 +29,7 @@ TRANS_LOGS = np.array([2 * PI, 2 * PI, 2 * PI, 0.0, 0.0, 6 * PI / 5])
 
 @njit(cache=True, inline="always")
 def _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, Td, dTd,
-              W, dW, Wm1, Wth, PdG, dPdG, Ys, dYs, Hm, dHm, vals, ders, j):
+              W, dW, Wm1, Wth, PdG, dPdG, Ys, dYs, Hm, dHm, lv, ld):
     """Physical outputs and d/ds from the raw sums/differences (see module docstring)."""
     G = 1.0 / Xd
     dG = -dXd / (Xd * Xd)
@@ -38,62 +38,80 @@ def _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, 
     f4 = 1.0 / (4.0 * PI)
     f8 = 1.0 / (8.0 * PI)
     t8 = 3.0 / (8.0 * PI)
-    vals[0, j] = G
-    ders[0, j] = dG
-    vals[1, j] = 0.5 * (xs + G)
-    ders[1, j] = 0.5 * (dxs + dG)
-    vals[2, j] = 0.5 * (xs - G)
-    ders[2, j] = 0.5 * (dxs - dG)
-    vals[3, j] = 0.5 * (Xs + Xd)
-    ders[3, j] = 0.5 * (dXs + dXd)
-    vals[4, j] = 0.5 * (Xs - Xd)
-    ders[4, j] = 0.5 * (dXs - dXd)
-    vals[5, j] = 0.5 * (Ps + Pd) * f4
-    ders[5, j] = 0.5 * (dPs + dPd) * f4
-    vals[6, j] = 0.5 * (Ps - Pd) * f4
-    ders[6, j] = 0.5 * (dPs - dPd) * f4
-    vals[7, j] = -0.5 * (Qs + Qd) * f8
-    ders[7, j] = -0.5 * (dQs + dQd) * f8
-    vals[8, j] = -0.5 * (Qs - Qd) * f8
-    ders[8, j] = -0.5 * (dQs - dQd) * f8
-    vals[9, j] = -0.5 * (Ts + Td) * t8
-    ders[9, j] = -0.5 * (dTs + dTd) * t8
-    vals[10, j] = -0.5 * (Ts - Td) * t8
-    ders[10, j] = -0.5 * (dTs - dTd) * t8
-    vals[11, j] = W
-    ders[11, j] = dW
-    vals[12, j] = -0.5 * s * Wm1
-    ders[12, j] = -0.5 * Wm1 - 0.5 * s * dW
-    vals[13, j] = Wth
-    ders[13, j] = np.nan
-    vals[19, j] = Wm1
-    ders[19, j] = dW
+    lv[0] = G
+    ld[0] = dG
+    lv[1] = 0.5 * (xs + G)
+    ld[1] = 0.5 * (dxs + dG)
+    lv[2] = 0.5 * (xs - G)
+    ld[2] = 0.5 * (dxs - dG)
+    lv[3] = 0.5 * (Xs + Xd)
+    ld[3] = 0.5 * (dXs + dXd)
+    lv[4] = 0.5 * (Xs - Xd)
+    ld[4] = 0.5 * (dXs - dXd)
+    lv[5] = 0.5 * (Ps + Pd) * f4
+    ld[5] = 0.5 * (dPs + dPd) * f4
+    lv[6] = 0.5 * (Ps - Pd) * f4
+    ld[6] = 0.5 * (dPs - dPd) * f4
+    lv[7] = -0.5 * (Qs + Qd) * f8
+    ld[7] = -0.5 * (dQs + dQd) * f8
+    lv[8] = -0.5 * (Qs - Qd) * f8
+    ld[8] = -0.5 * (dQs - dQd) * f8
+    lv[9] = -0.5 * (Ts + Td) * t8
+    ld[9] = -0.5 * (dTs + dTd) * t8
+    lv[10] = -0.5 * (Ts - Td) * t8
+    ld[10] = -0.5 * (dTs - dTd) * t8
+    lv[11] = W
+    ld[11] = dW
+    lv[12] = -0.5 * s * Wm1
+    ld[12] = -0.5 * Wm1 - 0.5 * s * dW
+    lv[13] = Wth
+    ld[13] = np.nan
+    lv[19] = Wm1
+    ld[19] = dW
     # X^P x^a combinations without cancellation: self = (Ps' xs + Pd' G)/2, cross = (...-...)/2
     # (PdG = (P11 - P12) G and its derivative come from the caller: d/ds of the product
     # cancels at O(1/xi) near contact and is evaluated from the smooth basis instead)
-    vals[14, j] = 0.5 * (Ps * xs + PdG) * f4
-    ders[14, j] = 0.5 * (dPs * xs + Ps * dxs + dPdG) * f4
-    vals[15, j] = 0.5 * (Ps * xs - PdG) * f4
-    ders[15, j] = 0.5 * (dPs * xs + Ps * dxs - dPdG) * f4
-    vals[16, j] = Hm
-    ders[16, j] = dHm
-    vals[17, j] = 0.5 * (Ys + Hm)
-    ders[17, j] = 0.5 * (dYs + dHm)
-    vals[18, j] = 0.5 * (Ys - Hm)
-    ders[18, j] = 0.5 * (dYs - dHm)
+    lv[14] = 0.5 * (Ps * xs + PdG) * f4
+    ld[14] = 0.5 * (dPs * xs + Ps * dxs + dPdG) * f4
+    lv[15] = 0.5 * (Ps * xs - PdG) * f4
+    ld[15] = 0.5 * (dPs * xs + Ps * dxs - dPdG) * f4
+    lv[16] = Hm
+    ld[16] = dHm
+    lv[17] = 0.5 * (Ys + Hm)
+    ld[17] = 0.5 * (dYs + dHm)
+    lv[18] = 0.5 * (Ys - Hm)
+    ld[18] = 0.5 * (dYs - dHm)
+
+
+# the far-field branch (s > s_max = 20): the series terms behave like (2/s)^j, so 20 terms give
+# 1e-19 relative truncation at s = 20
+N_FAR = 20
 
 
 @njit(cache=True, inline="always")
-def _series(x, c, sign):
-    """sum_j sign^j c_j x^j and its x-derivative (Horner)."""
-    n = c.size
+def _horner(x, c):
+    """sum_j c_j x^j and its x-derivative."""
     v = 0.0
     dv = 0.0
-    for jj in range(n - 1, -1, -1):
-        cj = c[jj] * (sign**jj)
+    for jj in range(c.size - 1, -1, -1):
         dv = dv * x + v
-        v = v * x + cj
+        v = v * x + c[jj]
     return v, dv
+
+
+@njit(cache=True)
+def _signed(c, sign):
+    n = min(c.size, N_FAR)
+    out = np.empty(n)
+    for jj in range(n):
+        out[jj] = c[jj] if (jj % 2 == 0 or sign > 0) else -c[jj]
+    return out
+
+
+@njit(cache=True)
+def _series(x, c, sign):
+    """sum_j sign^j c_j x^j and its x-derivative (Horner), first N_FAR terms (unhoisted)."""
+    return _horner(x, _signed(c, sign))
 
 
 @njit(cache=True, inline="always")
@@ -104,7 +122,7 @@ def _mob(a, da, b, db, c, dc):
 
 
 @njit(cache=True)
-def _lub_basis(xi, lub, lubt, g, gu):
+def _lub_basis(xi, lub, lubt, g, gu, ent, dent):
     L = -math.log(xi)
     for b in range(8):
         c = lub[b]
@@ -128,8 +146,6 @@ def _lub_basis(xi, lub, lubt, g, gu):
     gu[8] = -Ru * (1.0 + xi) / xi - (1.0 - R) / xi
     g[11] = R * s**3 / 8.0
     gu[11] = (Ru * s**3 + 3.0 * R * s * s * xi) / 8.0
-    ent = np.empty(6)
-    dent = np.empty(6)
     for b in range(6):
         c = lubt[b]
         v = (c[0] + c[1] * xi * L + c[2] * xi + c[3] * xi * xi * L * L
@@ -145,38 +161,49 @@ def _lub_basis(xi, lub, lubt, g, gu):
 
 
 @njit(cache=True)
-def eval_kernel(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE, farxa,
-                fary, farw):
-    n = xi_arr.size
+def _eval_chunk(j0, j1, xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE,
+                farxa, fary, farw, sel, want_der, vals, ders):
     nb = tv.shape[0]
     ntab = tv.shape[1]
-    vals = np.empty((NOUT, n))
-    ders = np.empty((NOUT, n))
+    nsel = sel.size
+    lv = np.empty(NOUT)
+    ld = np.empty(NOUT)
     g = np.empty(nb)
     gu = np.empty(nb)
-    for j in range(n):
+    ent = np.empty(6)
+    dent = np.empty(6)
+    cXd = _signed(farxa, 1.0)
+    cXs = _signed(farxa, -1.0)
+    cPd = _signed(farA, 1.0)
+    cPs = _signed(farA, -1.0)
+    cQs = _signed(farM, 1.0)
+    cQd = _signed(farM, -1.0)
+    cTs = _signed(farE, 1.0)
+    cTd = _signed(farE, -1.0)
+    cW = _signed(farw, 1.0)
+    for j in range(j0, j1):
         xi = xi_arr[j]
         s = 2.0 + xi
         if s > s_max:
             x = 1.0 / s
-            v, dv = _series(0.5 * x, farxa, 1.0)
+            v, dv = _horner(0.5 * x, cXd)
             Xd, dXd = v, -0.5 * dv * x * x
-            v, dv = _series(0.5 * x, farxa, -1.0)
+            v, dv = _horner(0.5 * x, cXs)
             Xs, dXs = v, -0.5 * dv * x * x
-            v, dv = _series(x, farA, 1.0)
+            v, dv = _horner(x, cPd)
             Pd, dPd = 6 * PI * v, -6 * PI * dv * x * x
-            v, dv = _series(x, farA, -1.0)
+            v, dv = _horner(x, cPs)
             Ps, dPs = -6 * PI * v, 6 * PI * dv * x * x
-            v, dv = _series(x, farM, 1.0)
+            v, dv = _horner(x, cQs)
             Qs, dQs = -20 * PI * v, 20 * PI * dv * x * x
-            v, dv = _series(x, farM, -1.0)
+            v, dv = _horner(x, cQd)
             Qd, dQd = -20 * PI * v, 20 * PI * dv * x * x
-            v, dv = _series(x, farE, 1.0)
+            v, dv = _horner(x, cTs)
             Ts, dTs = 8 * PI / 3 * v, -8 * PI / 3 * dv * x * x
-            v, dv = _series(x, farE, -1.0)
+            v, dv = _horner(x, cTd)
             Td, dTd = 8 * PI / 3 * v, -8 * PI / 3 * dv * x * x
             # W - 1 = -2 x^3 q(x), W_thesis = 2 x^4 q'(x) (series of the table file's far_w)
-            q, dq = _series(x, farw, 1.0)
+            q, dq = _horner(x, cW)
             Wm1 = -2.0 * x**3 * q
             W = 1.0 + Wm1
             dW = 2.0 * x**4 * (3.0 * q + x * dq)
@@ -192,7 +219,7 @@ def eval_kernel(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, far
             Hm, dHm = y11 - y12, dy11 - dy12
         else:
             if xi < xi_min:
-                _lub_basis(xi, lub, lubt, g, gu)
+                _lub_basis(xi, lub, lubt, g, gu, ent, dent)
             else:
                 t = (math.log(xi) - u0) / h
                 i = int(math.floor(t))
@@ -243,7 +270,34 @@ def eval_kernel(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, far
             Ys, dYs = g[9], gu[9] * ixi
             Hm, dHm = g[10], gu[10] * ixi
         _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, Td, dTd,
-                  W, dW, Wm1, Wth, PdG, dPdG, Ys, dYs, Hm, dHm, vals, ders, j)
+                  W, dW, Wm1, Wth, PdG, dPdG, Ys, dYs, Hm, dHm, lv, ld)
+        for r in range(nsel):
+            vals[r, j] = lv[sel[r]]
+        if want_der:
+            for r in range(nsel):
+                ders[r, j] = ld[sel[r]]
+
+
+CHUNK = 8192
+
+
+@njit(cache=True, parallel=True)
+def eval_kernel(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE, farxa,
+                fary, farw, sel, want_der):
+    """Outputs ``sel`` (int64 indices into OUT_NAMES) at xi; derivatives only if ``want_der``.
+
+    Parallel over chunks of CHUNK points (numba threads; NUMBA_NUM_THREADS=1 for serial).
+    """
+    n = xi_arr.size
+    nsel = sel.size
+    vals = np.empty((nsel, n))
+    ders = np.empty((nsel if want_der else 0, n))
+    nchunk = (n + CHUNK - 1) // CHUNK
+    for c in prange(nchunk):
+        j0 = c * CHUNK
+        j1 = min(n, j0 + CHUNK)
+        _eval_chunk(j0, j1, xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE,
+                    farxa, fary, farw, sel, want_der, vals, ders)
     return vals, ders
 
 
@@ -252,6 +306,7 @@ def eval_kernel(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, far
 
 
 def _series_np(x, c, sign):
+    c = c[:N_FAR]
     j = np.arange(c.size)
     cj = c * sign**j
     v = np.polynomial.polynomial.polyval(x, cj)

@@ -279,7 +279,7 @@ def test_numba_kernel_matches_numpy_reference():
     rng = np.random.default_rng(7)
     xi = np.concatenate([10 ** rng.uniform(-9, 2.5, 400), [1e-6, 18.0, 17.9999999, 18.0000001]])
     tab = load_table()
-    v1, d1 = _kernels.eval_kernel(xi, *tab.kernel_args())
+    v1, d1 = _kernels.eval_kernel(xi, *tab.kernel_args(), np.arange(_kernels.NOUT), True)
     v2, d2 = _kernels.eval_reference(xi, *tab.kernel_args())
     np.testing.assert_allclose(v1, v2, rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(d1, d2, rtol=1e-10, atol=1e-12, equal_nan=True)
@@ -332,3 +332,14 @@ def test_w_minus_1_and_divergence_far_field():
     g = two_sphere_functions([3 - 1e-12, 3 + 1e-12, 20 - 1e-11, 20 + 1e-11])
     assert g.W_thesis[0] == pytest.approx(g.W_thesis[1], rel=1e-7)
     assert g.W_thesis[2] == pytest.approx(g.W_thesis[3], rel=1e-4)
+
+
+def test_names_subset():
+    s = np.array([2.0, 2.01, 3.0, 30.0])
+    full = two_sphere_functions(s, derivatives=True)
+    sub = two_sphere_functions(s, derivatives=True, names=["W", "G"])
+    assert sub.X11A is None and sub.H is None
+    np.testing.assert_array_equal(sub.G, full.G)
+    np.testing.assert_array_equal(sub.dW_ds, full.dW_ds)
+    with pytest.raises(ValueError, match="names"):
+        two_sphere_functions(s, names=["nope"])
