@@ -1064,6 +1064,9 @@ def _run_point(source_ref: str, source: str, key: str, params: dict, numerics: d
         rec.update(status="failed", error=f"{type(exc).__name__}: {exc}",
                    traceback=traceback.format_exc(limit=20))
     rec["wall_time_s"] = time.perf_counter() - t0
+    numba = sys.modules.get("numba")
+    rec["threads"] = {"NUMBA_NUM_THREADS": os.environ.get("NUMBA_NUM_THREADS"),
+                      "numba": int(numba.get_num_threads()) if numba is not None else None}
     return rec
 
 

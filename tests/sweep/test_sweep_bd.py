@@ -73,8 +73,9 @@ def test_tiny_bd_sweep_reproducible_and_near_thesis(tmp_path):
     assert rep.points_done == 4 and rep.points_failed == 0
     p = spec.points()[1]
     again = sw.BD.compute(p.params, p.numerics, p.seed)
-    stored = json.loads(spec.point_path(p.key).read_text())["result"]
-    assert again["pressure"] == stored["pressure"]
+    rec = json.loads(spec.point_path(p.key).read_text())
+    assert again["pressure"] == rec["result"]["pressure"]
+    assert rec["threads"] == {"NUMBA_NUM_THREADS": "1", "numba": 1}
     t = ClosureTable.read(spec.table)
     assert t.valid.all()
     ref = {}

@@ -55,8 +55,11 @@ def test_dask_localcluster_equals_local_executor(tmp_path, dask_client):
     # (Pe = 0 shared by all)
     assert rep_d.points_total == rep_l.points_total == 12 + 3 * 11
     assert rep_d.points_done == rep_l.points_done == rep_d.points_total
-    hosts = {json.loads(p.read_text())["pid"] for p in spec_d.points_dir.glob("*.json")}
-    assert os.getpid() not in hosts                      # computed in the dask workers
+    recs = [json.loads(p.read_text()) for p in spec_d.points_dir.glob("*.json")]
+    assert os.getpid() not in {r["pid"] for r in recs}   # computed in the dask workers
+    for r in recs + [json.loads(p.read_text()) for p in spec_l.points_dir.glob("*.json")]:
+        assert r["threads"]["NUMBA_NUM_THREADS"] == "1"   # one numba thread per worker
+        assert r["threads"]["numba"] in (None, 1)
     t_d, t_l = ClosureTable.read(spec_d.table), ClosureTable.read(spec_l.table)
     assert_same_table(t_d, t_l)
     assert t_d.source == "scaled-dilute" and t_d.valid.all()
