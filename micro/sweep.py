@@ -1122,6 +1122,7 @@ class SweepReport:
     table_valid: list[int] | None = None
     wall_time_s: float = 0.0
     interrupted: bool = False
+    stopped: bool = False
 
     def to_dict(self) -> dict[str, Any]:
         return {"points_total": self.points_total, "points_done": self.points_done,
@@ -1129,14 +1130,39 @@ class SweepReport:
                 "points_corrupt": self.points_corrupt,
                 "failures": list(self.failures), "table": self.table,
                 "table_valid": self.table_valid, "wall_time_s": self.wall_time_s,
-                "interrupted": self.interrupted}
+                "interrupted": self.interrupted, "stopped": self.stopped}
+
+
+def _finish(fut: cf.Future, p: SweepPoint, spec: SweepSpec, src: SweepSource,
+            report: SweepReport) -> dict[str, Any]:
+    """Write the record of a finished future and count it in the report."""
+    try:
+        rec = fut.result()
+    except Exception as exc:  # worker died, serialisation, KilledWorker ...
+        rec = {"key": p.key, "source": spec.source, "params": p.params,
+               "numerics": p.numerics, "seed": p.seed, "status": "failed",
+               "error": f"{type(exc).__name__}: {exc}", "wall_time_s": None}
+    rec.update(format_version=POINT_FORMAT_VERSION, model_version=src.model_version,
+               code_version=code_version(),
+               finished_utc=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()))
+    write_point(spec.point_path(p.key), rec)
+    if rec["status"] == "complete":
+        report.points_done += 1
+    else:
+        report.points_failed += 1
+        report.failures.append({"key": p.key, "params": p.params,
+                                "error": rec.get("error", "")})
+        print(f"micro.sweep: point {p.key[:12]} {p.params} failed: {rec.get('error')}",
+              file=sys.stderr)
+    return rec
 
 
 def run_sweep(spec: SweepSpec | str | os.PathLike | Mapping[str, Any],
               executor: cf.Executor | None = None, *, max_workers: int | None = None,
               retry_failed: bool = True, assemble_table: bool = True,
               progress: bool | None = None,
-              on_point: Callable[[dict[str, Any]], None] | None = None) -> SweepReport:
+              on_point: Callable[[dict[str, Any]], None] | None = None,
+              stop_after_s: float | None = None) -> SweepReport:
     """Run (or resume) a sweep and assemble its table.
 
     Parameters
@@ -1157,6 +1183,11 @@ def run_sweep(spec: SweepSpec | str | os.PathLike | Mapping[str, Any],
         tqdm progress bar over points with ETA; ``None`` shows it only on a terminal.
     on_point
         Called in the driver with each finished point record (after it was written).
+    stop_after_s
+        Wall-time budget (s) for a batch allocation: when it is reached, points not yet
+        started are cancelled, running ones finish and are written, the table is assembled
+        from what is complete (the rest masked invalid) and ``report.stopped`` is set; rerun
+        to resume.  Set it to the allocation minus the longest point.
 
     Returns
     -------
@@ -1200,32 +1231,32 @@ def run_sweep(spec: SweepSpec | str | os.PathLike | Mapping[str, Any],
                 fut = executor.submit(_run_point, SOURCES[spec.source], spec.source, p.key,
                                       p.params, p.numerics, p.seed)
                 futures[fut] = p
+            deadline = None if stop_after_s is None else t0 + float(stop_after_s)
+            pending = set(futures)
             with tqdm(total=len(todo), desc=f"sweep {spec.name}", unit="pt",
                       disable=None if progress is None else not progress,
                       file=sys.stderr) as bar:
-                for fut in cf.as_completed(futures):
-                    p = futures[fut]
-                    try:
-                        rec = fut.result()
-                    except Exception as exc:  # worker died, cancelled, serialisation ...
-                        rec = {"key": p.key, "source": spec.source, "params": p.params,
-                               "numerics": p.numerics, "seed": p.seed, "status": "failed",
-                               "error": f"{type(exc).__name__}: {exc}", "wall_time_s": None}
-                    rec.update(format_version=POINT_FORMAT_VERSION,
-                               model_version=src.model_version, code_version=code_version(),
-                               finished_utc=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()))
-                    write_point(spec.point_path(p.key), rec)
-                    if rec["status"] == "complete":
-                        report.points_done += 1
-                    else:
-                        report.points_failed += 1
-                        report.failures.append({"key": p.key, "params": p.params,
-                                                "error": rec.get("error", "")})
-                        print(f"micro.sweep: point {p.key[:12]} {p.params} failed: "
-                              f"{rec.get('error')}", file=sys.stderr)
-                    if on_point is not None:
-                        on_point(rec)
-                    bar.update(1)
+                while pending:
+                    wait_s = None if deadline is None or report.stopped else max(
+                        0.0, deadline - time.perf_counter())
+                    done, pending = cf.wait(pending, timeout=wait_s,
+                                            return_when=cf.FIRST_COMPLETED)
+                    for fut in done:
+                        if fut.cancelled():
+                            continue
+                        rec = _finish(fut, futures[fut], spec, src, report)
+                        if on_point is not None:
+                            on_point(rec)
+                        bar.update(1)
+                    if deadline is not None and not report.stopped \
+                            and time.perf_counter() >= deadline:
+                        report.stopped = True            # cancel what has not started;
+                        for fut in pending:              # running points finish and are kept
+                            fut.cancel()
+                        pending = {f for f in pending if not f.cancelled()}
+                        print(f"micro.sweep: --stop-after {stop_after_s:g} s reached; "
+                              f"{len(pending)} running points finish, the rest are left for "
+                              f"a rerun", file=sys.stderr)
         except KeyboardInterrupt:
             report.interrupted = True
             for fut in futures:

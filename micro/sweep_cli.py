@@ -47,6 +47,10 @@ def _parser() -> argparse.ArgumentParser:
                    help="do not compute; assemble the table from the point files on disk")
     p.add_argument("--no-retry-failed", action="store_true",
                    help="keep points recorded as failed instead of recomputing them")
+    p.add_argument("--stop-after", type=float, default=None, metavar="SECONDS",
+                   help="wall-time budget: then start no new points, let running ones finish, "
+                        "assemble what is complete and exit 1 (rerun to resume); set it to "
+                        "the batch allocation minus the longest point")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true",
                    help="print exactly one JSON object (points_total, points_done, "
@@ -110,12 +114,16 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of ``python -m micro sweep``; returns the exit status.
 
     Exit status: 0 when every point is complete, 1 when points failed or are missing (the table
-    is still written with those cells invalid), 2 for a bad spec or command line, 130 when
-    interrupted.
+    is still written with those cells invalid; also after ``--stop-after``), 2 for a bad spec or
+    command line, 130 when interrupted (SIGINT or SIGTERM).
     """
     from micro import sweep as sw
 
     args = _parser().parse_args(argv)
+    if args.stop_after is not None and not args.stop_after > 0:
+        print(f"micro sweep: --stop-after={args.stop_after} must be > 0 seconds",
+              file=sys.stderr)
+        return 2
     if args.workers is not None and args.workers < 1:
         print(f"micro sweep: --workers={args.workers} must be >= 1", file=sys.stderr)
         return 2
@@ -151,7 +159,7 @@ def main(argv: list[str] | None = None) -> int:
                 for st in sw.scan_points(spec).values()):
             with dask_executor(args.workers, args.scheduler, args.scheduler_file) as (ex, where):
                 report = sw.run_sweep(spec, ex, retry_failed=not args.no_retry_failed,
-                                      progress=progress)
+                                      progress=progress, stop_after_s=args.stop_after)
             extra = {}
         else:
             if args.executor == "dask" or args.scheduler or args.scheduler_file:
@@ -159,7 +167,8 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 where = f"local process pool ({args.workers or os.cpu_count()} workers)"
             report = sw.run_sweep(spec, None, max_workers=args.workers,
-                                  retry_failed=not args.no_retry_failed, progress=progress)
+                                  retry_failed=not args.no_retry_failed, progress=progress,
+                                  stop_after_s=args.stop_after)
             extra = {}
     except KeyboardInterrupt:
         print("micro sweep: interrupted; finished points are on disk, rerun to resume",
@@ -181,6 +190,8 @@ def main(argv: list[str] | None = None) -> int:
               + (f", {out['points_missing']} missing" if out.get("points_missing") else ""))
         for f in out["failures"]:
             print(f"  FAILED {f['key'][:12]} {f['params']}: {f['error']}")
+        if out.get("stopped"):
+            print("stopped at --stop-after; rerun the same command to compute the rest")
         if out["table"]:
             v = out["table_valid"]
             print(f"table {out['table']}: {v[0]}/{v[1]} cells valid")

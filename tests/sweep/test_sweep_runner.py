@@ -189,3 +189,17 @@ def test_process_pool_default_executor(tmp_path):
     _same_tables(ClosureTable.read(a.table), ClosureTable.read(b.table))
     rec = json.loads(next(a.points_dir.glob("*.json")).read_text())
     assert rec["status"] == "complete" and rec["pid"] != __import__("os").getpid()
+
+
+def test_stop_after_wall_time_budget(tmp_path):
+    """--stop-after: points not started by the deadline are left (not failed), running ones
+    are kept, the table masks the rest, and a rerun completes the sweep."""
+    spec = toy_spec(tmp_path, sleep_s=0.15)
+    with cf.ThreadPoolExecutor(1) as ex:
+        r = sw.run_sweep(spec, ex, progress=False, stop_after_s=0.4)
+    assert r.stopped and r.points_failed == 0 and 1 <= r.points_done < 9
+    assert r.table_valid == [r.points_done, 9]
+    with cf.ThreadPoolExecutor(2) as ex:
+        r2 = sw.run_sweep(spec, ex, progress=False)
+    assert (r2.points_skipped, r2.points_done, r2.stopped) == (r.points_done, 9 - r.points_done,
+                                                               False)
