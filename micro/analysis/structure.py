@@ -14,20 +14,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from micro.bd import _kernels as K
-
 
 def _pairs(pos: np.ndarray, L: float, rmax: float):
-    pos = np.ascontiguousarray(pos, float)
-    n = pos.shape[0]
+    """Minimum-image separation vectors of all pairs closer than rmax (periodic k-d tree)."""
+    from scipy.spatial import cKDTree
+
+    pos = np.mod(np.asarray(pos, float), L)
+    pos[pos >= L] = 0.0
     rmax = min(rmax, 0.5 * L * 0.999)
-    cap = int(n * (4.0 / 3.0 * np.pi * (rmax + 1.5) ** 3 * max(n / L**3, 0.05))) + 1000
-    pi = np.empty(cap, np.int64)
-    pj = np.empty(cap, np.int64)
-    npair = K.build_pairs(pos, L, rmax, pi, pj)
-    if npair < 0:
-        raise RuntimeError("pair buffer overflow")
-    d = pos[pj[:npair]] - pos[pi[:npair]]
+    ij = cKDTree(pos, boxsize=L).query_pairs(rmax, output_type="ndarray")
+    d = pos[ij[:, 1]] - pos[ij[:, 0]]
     d -= L * np.round(d / L)
     return d, rmax
 

@@ -144,21 +144,30 @@ def resolve_overlaps(pos, unwrapped, L, pi, pj, npair, max_sweeps, arm_mode, mom
 
     Adds the collision moment (see module docstring) to ``moment`` (length 6: xx, yy, zz, xy,
     xz, yz).  Returns the number of sweeps that found overlaps, or -1 if overlaps remain after
-    ``max_sweeps`` sweeps.
+    ``max_sweeps`` sweeps.  After the first sweep a pair is examined only if one of its spheres
+    moved in the previous sweep or earlier in the current one; the skipped pairs cannot
+    overlap, so the result is identical to full sweeps (and to :mod:`._reference`).
     """
     lim = 4.0 * (1.0 - OVERLAP_TOL)
+    n = pos.shape[0]
+    prev = np.ones(n, dtype=np.bool_)
+    cur = np.zeros(n, dtype=np.bool_)
     sweeps = 0
     while True:
         found = 0
         for k in range(npair):
             i = pi[k]
             j = pj[k]
+            if not (prev[i] or prev[j] or cur[i] or cur[j]):
+                continue
             dx = _min_image(pos[j, 0] - pos[i, 0], L)
             dy = _min_image(pos[j, 1] - pos[i, 1], L)
             dz = _min_image(pos[j, 2] - pos[i, 2], L)
             r2 = dx * dx + dy * dy + dz * dz
             if r2 < lim:
                 found += 1
+                cur[i] = True
+                cur[j] = True
                 r = np.sqrt(r2)
                 if r < 1e-300:
                     # coincident centres: separate along x (measure-zero event)
@@ -193,6 +202,9 @@ def resolve_overlaps(pos, unwrapped, L, pi, pj, npair, max_sweeps, arm_mode, mom
         sweeps += 1
         if sweeps >= max_sweeps:
             return -1
+        for i in range(n):
+            prev[i] = cur[i]
+            cur[i] = False
 
 
 @njit(**JIT)

@@ -1,0 +1,119 @@
+"""Analysis on synthetic data with known answers."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from micro.analysis import (
+    autocorrelation,
+    block_error,
+    blocking_error,
+    green_kubo_tail,
+    long_time_diffusivity,
+    mean_square_displacement,
+    pressure_curve_nohi,
+    radial_distribution,
+    relaxation_time,
+    shear_curve_nohi,
+)
+from micro.analysis import greenkubo as gk
+
+
+def test_autocorrelation_fft_equals_direct_sum():
+    rng = np.random.default_rng(0)
+    x = rng.standard_normal((500, 2))
+    c = autocorrelation(x, 50)
+    d = x - x.mean(0)
+    direct = [np.mean([np.mean(d[: 500 - k, j] * d[k:, j]) for j in range(2)])
+              for k in range(51)]
+    np.testing.assert_allclose(c, direct, rtol=1e-10, atol=1e-14)
+
+
+def test_autocorrelation_ar1_known_answer():
+    """AR(1) x_{t+1} = a x_t + ε: C_k = a^k/(1−a²); M = 2e5 → relative error ~ 1 % at k ≤ 5."""
+    rng = np.random.default_rng(1)
+    a, m = 0.8, 200_000
+    e = rng.standard_normal(m)
+    x = np.empty(m)
+    x[0] = e[0] / math.sqrt(1 - a * a)
+    for t in range(1, m):
+        x[t] = a * x[t - 1] + e[t]
+    c = autocorrelation(x, 5)
+    np.testing.assert_allclose(c, a ** np.arange(6) / (1 - a * a), rtol=0.06)
+
+
+def test_block_errors_white_noise():
+    rng = np.random.default_rng(2)
+    x = rng.standard_normal(2**16)
+    true = 1 / math.sqrt(x.size)
+    assert block_error(x, 32).err == pytest.approx(true, rel=0.4)
+    assert blocking_error(x).err == pytest.approx(true, rel=0.4)
+
+
+def test_local_curves_match_dilute_module_and_integrals():
+    """Local closed forms (eq. 5.14; l = 2 inversion) vs micro.dilute; ∫ = 16/3 and 16/15."""
+    t = np.geomspace(1e-3, 1e3, 40)
+    np.testing.assert_allclose(gk._local_pressure_curve(t), pressure_curve_nohi(t), rtol=1e-12)
+    # partial-fraction terms ~ τ^{-1/2} cancel to τ^{-7/2}: rounding grows as τ³ (1e-7 at 1e3)
+    np.testing.assert_allclose(gk._local_shear_curve(t), shear_curve_nohi(t), rtol=1e-6)
+    for name, f in (("pressure", gk._local_pressure_curve), ("shear", gk._local_shear_curve)):
+        head = quad(lambda u, f=f: 2 * u * f(u * u), 0, 1, limit=200)[0]
+        assert head + gk._tail_integral(name, 1.0) == pytest.approx(gk.CURVE_INTEGRALS[name],
+                                                                    rel=1e-6)
+    # short- and long-time asymptotes
+    assert gk._local_shear_curve(1e-8) * math.sqrt(math.pi * 1e-8) == pytest.approx(1.6, rel=1e-3)
+    assert gk._local_pressure_curve(1e4) * 1e6 == pytest.approx(16 / (3 * math.sqrt(math.pi)),
+                                                                rel=1e-3)
+    r = gk._local_shear_curve(2e3) / gk._local_shear_curve(1e3)
+    assert r == pytest.approx(2 ** -3.5, rel=0.01)
+
+
+@pytest.mark.parametrize("curve,a,s", [("pressure", 1.0, 1.0), ("pressure", 0.8, 0.6),
+                                       ("shear", 1.2, 1.5)])
+def test_green_kubo_recovers_synthetic_integral(curve, a, s):
+    """Data A f(τ/s) + noise (σ = 0.02 per lag, 16 'blocks'): the integral A s ∫f within 4σ."""
+    rng = np.random.default_rng(4)
+    dt = 1e-3
+    tau = np.arange(0, 3.0 + dt / 2, dt)
+    f = gk.CURVES[curve]
+    # lag-0 value: the step average of the singular curve over [0, dt] (consistent estimator)
+    exact = a * f(np.maximum(tau, 1e-12) / s)
+    exact[0] = 2 * a * quad(lambda u: f(u / s), 0, dt)[0] / dt - exact[1]
+    blocks = exact + 0.02 * rng.standard_normal((16, tau.size)) * 4
+    gr = green_kubo_tail(tau, blocks.mean(0), curve=curve, block_cbar=blocks)
+    truth = a * s * gk.CURVE_INTEGRALS[curve]
+    assert abs(gr.integral - truth) < 4 * gr.integral_err + 0.01 * truth
+    assert gr.window[1] > gr.window[0] > 0
+
+
+def test_relaxation_time_exponential():
+    tau = np.arange(0, 20, 1e-3)
+    c = np.exp(-tau / 0.5)
+    # ∫₀^T τ e^{-τ/θ} / ∫₀^T e^{-τ/θ} with T = 0.7, θ = 0.5
+    th, T = 0.5, 0.7
+    num = th**2 * (1 - math.exp(-T / th) * (1 + T / th))
+    den = th * (1 - math.exp(-T / th))
+    assert relaxation_time(tau, c, 0.7) == pytest.approx(num / den, rel=1e-5)
+
+
+def test_msd_fft_and_free_diffusion():
+    """Random walk with variance Δτ per component per step: MSD = 3τ, D∞/D = 1."""
+    rng = np.random.default_rng(5)
+    dt = 0.01
+    traj = np.cumsum(rng.standard_normal((400, 300, 3)) * math.sqrt(dt), axis=0)
+    m = mean_square_displacement(traj, 10)
+    direct = [np.mean(np.sum((traj[k:] - traj[: 400 - k]) ** 2, axis=2)) for k in range(11)]
+    np.testing.assert_allclose(m, direct, rtol=1e-9, atol=1e-12)
+    d = long_time_diffusivity(traj, dt)
+    assert d.d_long == pytest.approx(1.0, abs=4 * d.d_long_err + 0.01)
+
+
+def test_radial_distribution_ideal_gas():
+    rng = np.random.default_rng(6)
+    L = 20.0
+    cfg = [(rng.uniform(0, L, (800, 3)), L) for _ in range(4)]
+    g = radial_distribution(cfg, rmax=6.0, dr=0.25)
+    sel = g.r > 1.0
+    assert np.all(np.abs(g.g[sel] - 1) < 5 * g.g_err[sel] + 0.05)
