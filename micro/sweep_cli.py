@@ -93,21 +93,30 @@ def dask_executor(workers: int | None = None, scheduler: str | None = None,
             cluster.close()
 
 
-def _sigterm_is_interrupt() -> None:
-    """Treat SIGTERM (batch-system cancel, ``kill``) like Ctrl-C: stop submitting, keep every
-    finished point, exit 130.  Only in the main thread (signal handlers cannot be set else)."""
+@contextlib.contextmanager
+def _sigterm_is_interrupt() -> Iterator[None]:
+    """Treat SIGTERM (batch-system cancel, ``kill``) like Ctrl-C while the sweep runs: stop
+    submitting, keep every finished point, exit 130.  The previous handlers are restored.
+    Only in the main thread (signal handlers cannot be set elsewhere)."""
     import signal
     import threading
 
     if threading.current_thread() is not threading.main_thread():
+        yield
         return
 
     def handler(signum, frame):
         raise KeyboardInterrupt(f"signal {signum}")
 
+    old = {sig: signal.getsignal(sig) for sig in (signal.SIGTERM, signal.SIGINT)}
     signal.signal(signal.SIGTERM, handler)
-    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:   # started in a background job
+    if old[signal.SIGINT] is signal.SIG_IGN:               # started in a background job
         signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        for sig, h in old.items():
+            signal.signal(sig, h)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -133,7 +142,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"micro sweep: {exc}", file=sys.stderr)
         return 2
     progress = False if (args.no_progress or args.json) else None
-    _sigterm_is_interrupt()
+    with _sigterm_is_interrupt():
+        return _run(args, spec, progress)
+
+
+def _run(args: argparse.Namespace, spec: Any, progress: bool | None) -> int:
+    from micro import sweep as sw
+
     t0 = time.perf_counter()
     where = "none"
     try:

@@ -20,6 +20,7 @@ from conftest import ROOT, subprocess_env
 from closures import Closures, ClosureTable
 from closures.scaled import dilute_kappa_p_nohi, kappa_p_scaled_nohi
 from micro import sweep as sw
+from micro import sweep_cli
 
 SMALL = {
     "source": "dilute",
@@ -174,7 +175,7 @@ def test_resume_after_sigint_and_sigkill(tmp_path):
     assert_same_table(ClosureTable.read(spec.table), ClosureTable.read(fresh.table))
 
 
-def test_corrupt_point_file_detected_and_recomputed(tmp_path):
+def test_corrupt_point_file_detected_and_recomputed(tmp_path, capsys):
     path = tmp_path / "c.yaml"
     path.write_text(yaml.safe_dump({**SMALL, "grid": {"phi": [0.1, 0.5],
                                                       "pe": [-10.0, -1.0, 0.0]}}))
@@ -188,9 +189,9 @@ def test_corrupt_point_file_detected_and_recomputed(tmp_path):
     rec = json.loads(files[1].read_text())
     rec["result"]["kappa_P"] *= 1.01                               # silent bit rot
     files[1].write_text(json.dumps(rec))
-    out = _cli([str(path), "--assemble-only", "--json"])
-    rep = json.loads(out.stdout)
-    assert out.returncode == 1 and rep["points_corrupt"] == 2      # reported, cells masked
+    rc = sweep_cli.main([str(path), "--assemble-only", "--json"])   # in-process: quick
+    rep = json.loads(capsys.readouterr().out)
+    assert rc == 1 and rep["points_corrupt"] == 2                   # reported, cells masked
     masked = ClosureTable.read(spec.table)
     assert masked.valid.sum() < ref.valid.sum()
     out = _cli([str(path), "--json", "--workers", "1"])
@@ -201,7 +202,7 @@ def test_corrupt_point_file_detected_and_recomputed(tmp_path):
     assert_same_table(ref, ClosureTable.read(spec.table))
 
 
-def test_cli_dask_localcluster_and_errors(tmp_path):
+def test_cli_dask_localcluster_and_errors(tmp_path, capsys):
     """`--executor dask` starts (and closes) its own LocalCluster; a bad spec exits 2 with
     the key path; sd is refused."""
     path = tmp_path / "d.yaml"
@@ -214,11 +215,11 @@ def test_cli_dask_localcluster_and_errors(tmp_path):
                         "table", "wall_time_s"}
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump({**SMALL, "source": "sd"}))
-    out = _cli([str(bad)])
-    assert out.returncode == 2 and "not implemented in this version" in out.stderr
+    assert sweep_cli.main([str(bad)]) == 2
+    assert "not implemented in this version" in capsys.readouterr().err
     bad.write_text(yaml.safe_dump({**SMALL, "numerics": {"hydrodynamics": "none"}}))
-    out = _cli([str(bad)])
-    assert out.returncode == 2 and "numerics.r_max: missing required key" in out.stderr
+    assert sweep_cli.main([str(bad)]) == 2
+    assert "numerics.r_max: missing required key" in capsys.readouterr().err
 
 
 def test_shipped_dilute_small(tmp_path):
