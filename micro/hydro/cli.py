@@ -90,7 +90,7 @@ def make_figure(out: str) -> dict:
     a.set_title("Fig. 2.1: compressible-flow functions (isolated value removed)")
     a.legend()
     a = ax[0, 1]
-    for k in ("G", "x11a", "x12a", "W", "brownian_pressure"):
+    for k in ("G", "H", "x11a", "x12a", "W", "brownian_pressure"):
         a.plot(s, getattr(f, k), label=k)
     a.set_xlabel("s")
     a.set_title("mobility and derived functions")
