@@ -17,7 +17,8 @@ Algorithm per step (Foss & Brady 2000 "potential-free" algorithm, thesis §5.3 a
    repeat until a sweep finds no overlap (Gauss–Seidel projection);
 4. collision moment of the step, M_ab = Σ_pairs δ · r_s · n_a n_b with δ = 2 − r the overlap,
    n the unit vector of the minimum-image separation and r_s the separation used for the
-   moment arm (r_s = r, the pre-resolution separation, ``arm_mode`` 0; r_s = 2, contact, 1).
+   moment arm (r_s = r, the pre-resolution separation, ``arm_mode`` 0; r_s = 2, contact, 1 — the
+   default of the public API).
    Since Σ_i x_i ⊗ Δx_i^HS = Σ_pairs (δ/2) r_s n n over a pair, the particle stress of eq. 5.9
    is Σ^P/(nkT) = −I − M/(N Δτ), and Π/(nkT) = 1 + tr(M)/(3NΔτ).
 

@@ -13,7 +13,7 @@ OVERLAP_TOL = 1e-12
 
 
 def reference_step(pos: np.ndarray, L: float, noise: np.ndarray, dt: float, pe: float = 0.0,
-                   arm: str = "overlap", max_sweeps: int = 100_000):
+                   arm: str = "contact", max_sweeps: int = 100_000):
     """One step: affine scaling by 1 + Pe·Δτ, Brownian kick √Δτ·noise, overlap resolution.
 
     Parameters
@@ -23,7 +23,7 @@ def reference_step(pos: np.ndarray, L: float, noise: np.ndarray, dt: float, pe: 
     noise : (N, 3) standard normal numbers.
     dt : step Δτ in units b²/(2D).
     pe : Péclet number (negative compresses).
-    arm : "overlap" (moment arm r) or "contact" (arm 2).
+    arm : "contact" (moment arm 2, default) or "overlap" (arm r).
 
     Returns
     -------

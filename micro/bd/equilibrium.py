@@ -114,7 +114,7 @@ def equilibrium_run(phi: float, n: int, dt: float, steps: int, seed: int = 0, *,
                     equilibrate_tau: float | None = None,
                     initial_state: BDState | None = None,
                     blocks: int = 8, max_lag_tau: float | None = None,
-                    sample_tau: float | None = None, arm: str = "overlap",
+                    sample_tau: float | None = None, arm: str = "contact",
                     skin: float | None = None, gk_window_pressure: tuple | None = None,
                     gk_window_shear: tuple | None = None, out: str | None = None,
                     checkpoint: str | None = None, checkpoint_every_s: float = 300.0,
@@ -137,7 +137,7 @@ def equilibrium_run(phi: float, n: int, dt: float, steps: int, seed: int = 0, *,
     max_lag_tau : longest lag of the autocorrelations (default min(5, block length/2)).
     sample_tau : interval of the saved unwrapped positions for the MSD (default ≥ 0.02 τ,
         at most 4000 samples).
-    arm : collision moment arm, "overlap" (pre-resolution separation) or "contact" (2b).
+    arm : collision moment arm, "contact" (2b, default) or "overlap" (pre-resolution r).
     gk_window_pressure, gk_window_shear : fit windows (τ_a, τ_b) of the analytic tails
         (default: automatic, :func:`micro.analysis.choose_window`).
     out : HDF5 file for the result (atomic write, provenance attributes).
