@@ -8,26 +8,15 @@ from pathlib import Path
 
 import pytest
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parents[1]
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 os.environ.setdefault("FIPY_SOLVERS", "scipy")
-for p in (str(ROOT), str(HERE)):
-    if p not in sys.path:
-        sys.path.insert(0, p)
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import sweep_helpers  # noqa: E402,F401  (puts the repo and this folder on sys.path)
 
 from micro.sweep import register_source  # noqa: E402
 
 register_source("toy", "sweep_toy_source:TOY")
-
-
-def subprocess_env() -> dict[str, str]:
-    """Environment for ``python -m micro ...`` subprocesses (repo and toy source importable)."""
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), str(HERE), env.get("PYTHONPATH", "")])
-    env["NUMBA_NUM_THREADS"] = "1"
-    env["FIPY_SOLVERS"] = "scipy"
-    return env
 
 
 @pytest.fixture(scope="session")

@@ -9,7 +9,7 @@ import json
 
 import numpy as np
 import pytest
-from conftest import ROOT
+from sweep_helpers import ROOT
 
 from closures import ClosureTable
 from micro import sweep as sw

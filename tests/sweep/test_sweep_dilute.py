@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import ROOT, subprocess_env
+from sweep_helpers import ROOT, subprocess_env
 
 from closures import Closures, ClosureTable
 from closures.scaled import dilute_kappa_p_nohi, kappa_p_scaled_nohi

@@ -11,7 +11,7 @@ import sys
 import numpy as np
 import pytest
 import yaml
-from conftest import ROOT, subprocess_env
+from sweep_helpers import ROOT, subprocess_env
 
 from closures import Closures
 from closures.scaled import kappa_p_scaled_nohi
