@@ -20,13 +20,11 @@ register_source("toy", "sweep_toy_source:TOY")
 
 
 @pytest.fixture(scope="session")
-def dask_client():
-    """A real dask.distributed LocalCluster on localhost: 2 worker processes, 1 thread each."""
-    distributed = pytest.importorskip("distributed")
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                       dashboard_address=None,
-                                       env={"NUMBA_NUM_THREADS": "1"})
-    client = distributed.Client(cluster)
-    yield client
-    client.close()
-    cluster.close()
+def dask_executor():
+    """A real dask.distributed LocalCluster on localhost (2 worker processes, 1 thread each),
+    built by the CLI's own ``--executor dask`` code path; yields (executor, description)."""
+    pytest.importorskip("distributed")
+    from micro.sweep_cli import dask_executor as make
+
+    with make(workers=2) as pair:
+        yield pair

@@ -45,12 +45,14 @@ def assert_same_table(a: ClosureTable, b: ClosureTable) -> None:
         np.testing.assert_array_equal(x, y)            # bit for bit: same keys, same numbers
 
 
-def test_dask_localcluster_equals_local_executor(tmp_path, dask_client):
+def test_dask_localcluster_equals_local_executor(tmp_path, dask_executor):
     """The small dilute sweep on a real dask LocalCluster (scheduler + 2 worker processes on
     localhost) and on the local process pool gives an identical table."""
     spec_d = sw.load_spec(SMALL, base_dir=tmp_path / "dask")
     spec_l = sw.load_spec(SMALL, base_dir=tmp_path / "local")
-    rep_d = sw.run_sweep(spec_d, dask_client.get_executor(pure=False), progress=False)
+    ex, where = dask_executor
+    assert "LocalCluster" in where and "(2 workers)" in where
+    rep_d = sw.run_sweep(spec_d, ex, progress=False)
     rep_l = sw.run_sweep(spec_l, None, max_workers=2, progress=False)
     # 12 Pe shared by phi <= 0.3 (Dhat = 1) + 11 each at Pe/Dhat for phi = 0.4, 0.5, 0.55
     # (Pe = 0 shared by all)
@@ -202,9 +204,21 @@ def test_corrupt_point_file_detected_and_recomputed(tmp_path, capsys):
     assert_same_table(ref, ClosureTable.read(spec.table))
 
 
-def test_cli_dask_localcluster_and_errors(tmp_path, capsys):
-    """`--executor dask` starts (and closes) its own LocalCluster; a bad spec exits 2 with
-    the key path; sd is refused."""
+def test_cli_errors(tmp_path, capsys):
+    """A bad spec exits 2 with the key path; sd is refused."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({**SMALL, "source": "sd"}))
+    assert sweep_cli.main([str(bad)]) == 2
+    assert "not implemented in this version" in capsys.readouterr().err
+    bad.write_text(yaml.safe_dump({**SMALL, "numerics": {"hydrodynamics": "none"}}))
+    assert sweep_cli.main([str(bad)]) == 2
+    assert "numerics.r_max: missing required key" in capsys.readouterr().err
+    assert sweep_cli.main([str(bad), "--workers", "0"]) == 2
+
+
+@pytest.mark.slow
+def test_cli_dask_localcluster(tmp_path):
+    """`python -m micro sweep --executor dask` starts (and closes) its own LocalCluster."""
     path = tmp_path / "d.yaml"
     path.write_text(yaml.safe_dump({**SMALL, "grid": {"phi": [0.1, 0.5], "pe": [-1.0, 0.0]}}))
     out = _cli([str(path), "--executor", "dask", "--workers", "2", "--json"])
@@ -213,13 +227,6 @@ def test_cli_dask_localcluster_and_errors(tmp_path, capsys):
     assert rep["points_done"] == rep["points_total"] == 3 and "LocalCluster" in rep["executor"]
     assert set(rep) >= {"points_total", "points_done", "points_skipped", "points_failed",
                         "table", "wall_time_s"}
-    bad = tmp_path / "bad.yaml"
-    bad.write_text(yaml.safe_dump({**SMALL, "source": "sd"}))
-    assert sweep_cli.main([str(bad)]) == 2
-    assert "not implemented in this version" in capsys.readouterr().err
-    bad.write_text(yaml.safe_dump({**SMALL, "numerics": {"hydrodynamics": "none"}}))
-    assert sweep_cli.main([str(bad)]) == 2
-    assert "numerics.r_max: missing required key" in capsys.readouterr().err
 
 
 def test_shipped_dilute_small(tmp_path):
