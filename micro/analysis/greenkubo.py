@@ -225,7 +225,7 @@ def fit_tail(tau, cbar, err, window, curve: str = "pressure", fix_timescale: flo
 def green_kubo_tail(tau: np.ndarray, cbar: np.ndarray, err: np.ndarray | None = None,
                     curve: str = "pressure", window: tuple[float, float] | None = None,
                     block_cbar: np.ndarray | None = None, fix_amplitude: float | None = None,
-                    ) -> GreenKuboResult:
+                    fix_timescale: float | None = None) -> GreenKuboResult:
     """∫₀^∞ C̄ dτ from data on a uniform lag grid ``tau`` (tau[0] = 0) plus a fitted tail.
 
     Parameters
@@ -238,6 +238,7 @@ def green_kubo_tail(tau: np.ndarray, cbar: np.ndarray, err: np.ndarray | None = 
     block_cbar : (B, lags) per-block (or per-run) C̄ for the error bar: each block is
         integrated with the same window and time scale, its amplitude refitted (linear).
     fix_amplitude : fix A (e.g. 1 for the pure scaled-time fit) and fit s only.
+    fix_timescale : fix s (e.g. 1, the dilute time scale) and fit A only (linear).
     """
     tau = np.asarray(tau, float)
     cbar = np.asarray(cbar, float)
@@ -251,7 +252,8 @@ def green_kubo_tail(tau: np.ndarray, cbar: np.ndarray, err: np.ndarray | None = 
         err = b.std(axis=0, ddof=1) / math.sqrt(b.shape[0])
     if window is None:
         window = choose_window(tau, cbar, err)
-    a, s = fit_tail(tau, cbar, err, window, curve, fix_amplitude=fix_amplitude)
+    a, s = fit_tail(tau, cbar, err, window, curve, fix_amplitude=fix_amplitude,
+                    fix_timescale=fix_timescale)
     kb = int(round(window[1] / dt))
     kb = min(kb, len(tau) - 1)
     tb = kb * dt

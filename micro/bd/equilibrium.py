@@ -80,6 +80,8 @@ class EquilibriumResult:
     cbar_pressure_err: np.ndarray | None = field(default=None, repr=False)
     cbar_shear: np.ndarray | None = field(default=None, repr=False)
     cbar_shear_err: np.ndarray | None = field(default=None, repr=False)
+    block_cbar_pressure: np.ndarray | None = field(default=None, repr=False)
+    block_cbar_shear: np.ndarray | None = field(default=None, repr=False)
     msd_tau: np.ndarray | None = field(default=None, repr=False)
     msd: np.ndarray | None = field(default=None, repr=False)
     pressure_series: np.ndarray | None = field(default=None, repr=False)
@@ -91,6 +93,7 @@ class EquilibriumResult:
         particle_steps_per_s, kappa_B, eta_B (per η), tau_kappa (= τ_κ(0.7), eq. 5.25),
         d_long (D∞ˢ/D) with errors, plus diagnostics.  Arrays only with ``arrays=True``."""
         skip = {"lag_tau", "cbar_pressure", "cbar_pressure_err", "cbar_shear", "cbar_shear_err",
+                "block_cbar_pressure", "block_cbar_shear",
                 "msd_tau", "msd", "pressure_series", "stress_series", "final_state"}
         d = {}
         for k, v in self.__dict__.items():
@@ -116,7 +119,8 @@ def equilibrium_run(phi: float, n: int, dt: float, steps: int, seed: int = 0, *,
                     blocks: int = 8, max_lag_tau: float | None = None,
                     sample_tau: float | None = None, arm: str = "contact",
                     skin: float | None = None, gk_window_pressure: tuple | None = None,
-                    gk_window_shear: tuple | None = None, out: str | None = None,
+                    gk_window_shear: tuple | None = None, gk_timescale: float | None = 1.0,
+                    out: str | None = None,
                     checkpoint: str | None = None, checkpoint_every_s: float = 300.0,
                     progress: bool | None = None, keep_series: bool = False,
                     ) -> EquilibriumResult:
@@ -140,6 +144,10 @@ def equilibrium_run(phi: float, n: int, dt: float, steps: int, seed: int = 0, *,
     arm : collision moment arm, "contact" (2b, default) or "overlap" (pre-resolution r).
     gk_window_pressure, gk_window_shear : fit windows (τ_a, τ_b) of the analytic tails
         (default: automatic, :func:`micro.analysis.choose_window`).
+    gk_timescale : time scale s of the fitted tails A·f(τ/s): fixed at 1 (the dilute, bare
+        diffusive scale; thesis §5.3.3 finds the relaxation time constant for φ ≤ 0.35) with
+        only A fitted (linear, robust), or None to fit s too (needs long, low-noise runs);
+        pass 1/D̂(φ) of eq. 5.26 for dense systems.
     out : HDF5 file for the result (atomic write, provenance attributes).
     checkpoint : checkpoint file; an existing one with the same parameters is resumed.
     keep_series : keep the per-step pressure and stress series in the result.
@@ -235,7 +243,7 @@ def equilibrium_run(phi: float, n: int, dt: float, steps: int, seed: int = 0, *,
     res = analyse_equilibrium(moments, samples[:ns_done], sample_every * dt, phi, n, dt,
                               blocks=blocks, max_lag_tau=max_lag_tau,
                               gk_window_pressure=gk_window_pressure,
-                              gk_window_shear=gk_window_shear)
+                              gk_window_shear=gk_window_shear, gk_timescale=gk_timescale)
     bo = bond_order(st.pos, st.L)
     result = EquilibriumResult(
         phi=float(phi), n=int(n), dt=float(dt), steps=steps, seed=int(seed),
@@ -259,7 +267,8 @@ def equilibrium_run(phi: float, n: int, dt: float, steps: int, seed: int = 0, *,
 
 def analyse_equilibrium(moments: np.ndarray, samples: np.ndarray, sample_dt: float, phi: float,
                         n: int, dt: float, blocks: int = 8, max_lag_tau: float | None = None,
-                        gk_window_pressure=None, gk_window_shear=None) -> dict:
+                        gk_window_pressure=None, gk_window_shear=None,
+                        gk_timescale: float | None = 1.0) -> dict:
     """Pressure, autocorrelations, Green–Kubo, τ_κ and D∞ from recorded per-step moments
     (steps, 6) and unwrapped position samples (T, N, 3).  Returns EquilibriumResult fields."""
     steps = moments.shape[0]
@@ -286,13 +295,15 @@ def analyse_equilibrium(moments: np.ndarray, samples: np.ndarray, sample_dt: flo
         cp_e = cp_b.std(axis=0, ddof=1) / math.sqrt(blocks)
         cs_e = cs_b.std(axis=0, ddof=1) / math.sqrt(blocks)
         pref = 2.25 * phi**2 * g0
-        gp = green_kubo_tail(lag, cp, cp_e, "pressure", gk_window_pressure, cp_b)
-        gs = green_kubo_tail(lag, cs, cs_e, "shear", gk_window_shear, cs_b)
+        gp = green_kubo_tail(lag, cp, cp_e, "pressure", gk_window_pressure, cp_b,
+                             fix_timescale=gk_timescale)
+        gs = green_kubo_tail(lag, cs, cs_e, "shear", gk_window_shear, cs_b,
+                             fix_timescale=gk_timescale)
         out.update(kappa_B=pref * gp.integral, kappa_B_err=pref * gp.integral_err,
                    eta_B=pref * gs.integral, eta_B_err=pref * gs.integral_err,
                    gk_pressure=gp.to_dict(), gk_shear=gs.to_dict(), lag_tau=lag,
                    cbar_pressure=cp, cbar_pressure_err=cp_e, cbar_shear=cs,
-                   cbar_shear_err=cs_e)
+                   cbar_shear_err=cs_e, block_cbar_pressure=cp_b, block_cbar_shear=cs_b)
         if lag[-1] >= 0.7:
             tk = [relaxation_time(lag, c, 0.7) for c in cp_b]
             out["tau_kappa"] = relaxation_time(lag, cp, 0.7)
@@ -324,6 +335,7 @@ def write_equilibrium(path: str, r: EquilibriumResult, params: dict,
     ds = {"lag_tau": r.lag_tau, "cbar_pressure": r.cbar_pressure,
           "cbar_pressure_err": r.cbar_pressure_err, "cbar_shear": r.cbar_shear,
           "cbar_shear_err": r.cbar_shear_err, "msd_tau": r.msd_tau, "msd": r.msd,
+          "block_cbar_pressure": r.block_cbar_pressure, "block_cbar_shear": r.block_cbar_shear,
           "final_positions": r.final_state.pos if r.final_state is not None else None,
           "collision_moments": moments}
     bdio.atomic_h5(path, ds, {

@@ -117,3 +117,18 @@ def test_radial_distribution_ideal_gas():
     g = radial_distribution(cfg, rmax=6.0, dr=0.25)
     sel = g.r > 1.0
     assert np.all(np.abs(g.g[sel] - 1) < 5 * g.g_err[sel] + 0.05)
+
+
+def test_green_kubo_fixed_timescale_amplitude_fit():
+    """With s fixed at the true value the amplitude fit is linear: A ∫f recovered within 4σ."""
+    rng = np.random.default_rng(8)
+    dt = 1e-3
+    tau = np.arange(0, 2.0 + dt / 2, dt)
+    f = gk.CURVES["pressure"]
+    exact = 0.6 * f(np.maximum(tau, 1e-12))
+    exact[0] = 2 * 0.6 * quad(f, 0, dt)[0] / dt - exact[1]
+    blocks = exact + 0.1 * rng.standard_normal((12, tau.size))
+    gr = green_kubo_tail(tau, blocks.mean(0), curve="pressure", block_cbar=blocks,
+                         fix_timescale=1.0)
+    assert gr.timescale == 1.0
+    assert abs(gr.integral - 0.6 * 16 / 3) < 4 * gr.integral_err + 0.01
