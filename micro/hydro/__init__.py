@@ -15,8 +15,10 @@ Conventions (all functions dimensionless, s = r/a, gap xi = s - 2, d = (x2 - x1)
 * ``x11a, x12a`` - mobility functions, U1 = [x11a (d.F1) + x12a (d.F2)] d / (6 pi eta a) (F = force
   on the fluid = external force on the sphere).  ``G = x11a - x12a = 1/(X11A - X12A)`` (Batchelor
   1976; thesis G = x22a - x21a), G ~ 2 xi near contact, G -> 1 - 3/(2s).
-* ``y11a, y12a, H = y11a - y12a`` - transverse mobilities (torque-free spheres); see docs/hydro.md
-  for their status and accuracy.
+* ``y11a, y12a, H = y11a - y12a`` - transverse mobilities of torque-free spheres,
+  U1 = [y11a F1 + y12a F2]/(6 pi eta a) for the components perpendicular to d (Batchelor's
+  H: relative diffusivity 2D[G dd + H (I - dd)]).  H = 1 - 3/(4s) - 1/(2s^3) + O(s^-6) far away,
+  H -> ~0.40 at contact, approached like 1/ln(1/xi) (H = 0.4525 at xi = 1e-4).
 * ``X11P, X12P`` - pressure-moment resistance functions (Jeffrey, Morris & Brady 1993; thesis eqs
   2.31, 4.16 with P_ab = pi (a_a + a_b)^2 X^P_ab d = 4 pi a^2 X^P_ab d).  Definition used here:
   for translating spheres (no ambient flow) the trace of the first moment of the traction exerted
@@ -91,8 +93,9 @@ class TwoSphereFunctions:
     """Two-sphere functions at separations ``s`` (arrays of the shape of ``s``).
 
     See the :mod:`micro.hydro` docstring for the definition, normalisation and sign of every
-    field.  ``d<name>_ds`` fields (derivatives with respect to s) are ``None`` unless
-    ``derivatives=True`` was requested (``dW_thesis_ds`` is not provided).
+    field.  Fields not requested through ``names=`` are ``None``.  ``f.d<name>_ds``
+    (derivatives with respect to s, in ``f.derivatives``) exist only with ``derivatives=True``
+    (not for ``W_thesis`` and ``W_minus_1``; dW/ds serves both).
     """
 
     s: np.ndarray

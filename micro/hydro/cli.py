@@ -29,6 +29,9 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--out", required=True, help="output .npz file")
     t.add_argument("--panels", type=int, default=10)
     t.add_argument("--degree", type=int, default=12)
+    t.add_argument("--h", type=float, default=0.005, help="grid step in ln(xi)")
+    t.add_argument("--reuse", default=None,
+                   help="take the solver samples from this table (re-grid in seconds)")
     t.add_argument("--json", action="store_true")
     f = sub.add_parser("figure", help="draw thesis Fig. 2.1 (T11Q, T12Q vs s) and the others")
     f.add_argument("--out", required=True, help="output PNG")
@@ -62,7 +65,8 @@ def _eval(args) -> int:
 def _table(args) -> int:
     from . import _generate
 
-    meta = _generate.generate(args.out, n_panels=args.panels, degree=args.degree)
+    meta = _generate.generate(args.out, n_panels=args.panels, degree=args.degree, h=args.h,
+                              reuse=args.reuse)
     if args.json:
         print(json.dumps({"out": os.path.abspath(args.out), **meta}))
     else:

@@ -33,3 +33,15 @@ def test_figure(tmp_path):
     out = tmp_path / "fig.png"
     assert cli.main(["figure", "--out", str(out)]) == 0
     assert out.stat().st_size > 10_000
+
+
+def test_table_regrid_from_stored_samples(tmp_path):
+    """`table --reuse` re-grids from the packaged samples (the solver step is not rerun)."""
+    from micro.hydro._table import DEFAULT_PATH
+
+    out = tmp_path / "t.npz"
+    assert cli.main(["table", "--out", str(out), "--reuse", str(DEFAULT_PATH), "--h", "0.02",
+                     "--json"]) == 0
+    f = two_sphere_functions([2.05, 3.0, 9.0], table=str(out))
+    g = two_sphere_functions([2.05, 3.0, 9.0])
+    assert f.T11Q == pytest.approx(g.T11Q, rel=1e-7)  # h = 0.02 vs 0.005: ~5e-8 interp.

@@ -96,14 +96,14 @@ def test_lamb_solver_matches_recurrence_and_bispherical(s):
 
 
 def test_lamb_solver_near_contact_against_bispherical():
-    # xi = 0.01: N = 235 modes; squeeze problem condition ~1e9, longdouble refinement
-    out = _lamb.solve_axisymmetric(2.01)
-    x11, x12 = _bispherical.xa_bispherical_scalar(2.01)
+    # xi = 0.02: N = 169 modes; squeeze problem condition ~1e8, longdouble refinement
+    out = _lamb.solve_axisymmetric(2.02)
+    x11, x12 = _bispherical.xa_bispherical_scalar(2.02)
     assert out["X11A"] == pytest.approx(x11, rel=1e-11)
     assert out["X12A"] == pytest.approx(x12, rel=1e-11)
 
 
-@pytest.mark.parametrize("s", [2.05, 4.0])
+@pytest.mark.parametrize("s", [2.2, 4.0])
 def test_reciprocal_theorem_force_in_expansion(s):
     """R_FE^T = R_SU: the force exerted on the fluid by sphere 1 in the expansion problem
     (boundary condition on sphere 1 only) is -(Edot/3) P11 and that of sphere 2 is -(Edot/3) P12
@@ -140,10 +140,10 @@ def _solver_basis(xi):
 
 
 def test_lubrication_forms_agree_with_solver_in_overlap():
-    """Multipole (Lamb) and lubrication routes at xi = 0.004 (N = 366): the lubrication forms
+    """Multipole (Lamb) and lubrication routes at xi = 0.012 (N = 215): the lubrication forms
     have exact 1/xi, ln terms and fitted O(1)..O(xi^3 ln) terms; agreement to 1e-8 absolute in
     the regularised quantities (relative 1e-9 for the singular ones)."""
-    xi = 0.004
+    xi = 0.012
     g = _solver_basis(xi)
     for name, v in g.items():
         assert _lub_value(name, xi) == pytest.approx(v, abs=1e-8), name

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 
@@ -113,11 +114,17 @@ def test_g_and_v_prime_lubrication_thesis_forms():
         assert np.max(np.abs(v - v_t) / xi) < 0.5
 
 
-def _far_series(s, order=22):
-    """Exact-rational far-field series (independent of the table's solver data)."""
+@functools.lru_cache(maxsize=1)
+def _exact_coefficients(order):
     cA, fA = _recurrence.coefficients_exact("A", order)
     cM, _ = _recurrence.coefficients_exact("M", order)
     cE, _ = _recurrence.coefficients_exact("E", order)
+    return cA, fA, cM, cE
+
+
+def _far_series(s, order=22):
+    """Exact-rational far-field series (independent of the table's solver data)."""
+    cA, fA, cM, cE = _exact_coefficients(order)
     out = {k: 0.0 for k in ("X11A", "X12A", "P11", "P12", "Q11", "Q12", "T11", "T12")}
     for j in range(order + 1):
         if j % 2 == 0:
