@@ -82,10 +82,12 @@ _SCHEMA: dict[str, dict[str, dict[str, Any]]] = {
     "numerics": {
         "cells": _spec("int", required=False, default=200, lo=8, hi=100000),
         "grading": _spec("dimensionless", required=False, default=4.0, lo=1.0, hi=1000.0),
-        "rel_change_per_step": _spec("dimensionless", required=False, default=0.02, lo=1e-6,
+        "rel_change_per_step": _spec("dimensionless", required=False, default=0.25, lo=1e-6,
                                      hi=0.5),
+        "rtol": _spec("dimensionless", required=False, default=2e-3, lo=1e-8, hi=0.1),
         "dt_initial_s": _spec("time", required=False, default=None, lo=0.0, lo_open=True,
                               hi=1e12),
+        "time_scheme": _spec("str", required=False, default="bdf2", choices=("bdf2", "euler")),
         "n_outputs": _spec("int", required=False, default=8, lo=2, hi=1000),
         "newton_tol": _spec("dimensionless", required=False, default=1e-8, lo=1e-14, hi=1e-3),
         "max_sweeps": _spec("int", required=False, default=40, lo=1, hi=1000),
@@ -410,10 +412,11 @@ def load_case(path_or_dict: str | Path | dict[str, Any], phi_max: float | None =
             end_time = end["time_s"]
             ratio = 1.0 - piston.displacement(end_time) / H0
             if ratio <= ratio_min:
+                t_lim = piston.time_for_displacement((1 - ratio_min) * H0)
                 raise CaseError(f"end.time_s={end_time:g} s: the piston would reach gap ratio "
-                                f"{ratio:.4g} ≤ phi0/phi_max={ratio_min:.4g}, i.e. pass the "
+                                f"{ratio:.4g} <= phi0/phi_max={ratio_min:.4g}, i.e. pass the "
                                 f"filter or compress the solids beyond phi_max; allowed "
-                                f"end.time_s < {piston.time_for_displacement((1 - ratio_min) * H0):.6g} s")
+                                f"end.time_s < {t_lim:.6g} s")
     else:
         end_time = end["time_s"]
 

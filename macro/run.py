@@ -14,7 +14,6 @@ import numpy as np
 
 from macro.case import Case, _build_closures
 from macro.solver import (
-    ClosureCoverageError,
     MaterialSolver,
     ModelResult,
     NumericalFailure,
@@ -131,9 +130,11 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
     S = np.full(N, -Pi0)
     q = 0.0
     H_kin = 1.0  # Ĥ from boundary kinematics
-    top_pos = 1.0
+    H_kin_prev = 1.0
+    bdf2_on = num["time_scheme"] == "bdf2"
     dtau = (num["dt_initial_s"] / T) if num["dt_initial_s"] else 1e-7 * tau_end
     rel = num["rel_change_per_step"]
+    rtol = num["rtol"]
     tau = 0.0
     out: dict[str, list] = {k: [] for k in ("t", "z", "phi", "u", "S", "p", "lam")}
     ser: dict[str, list] = {k: [] for k in (
@@ -191,24 +192,47 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
                                        f"t={tau * T:.4g} s of {case.end_time_s:.4g} s")
             dt_try = min(dtau, t_out[k_out] - tau) if k_out < len(t_out) else dtau
             dt_try = min(dt_try, tau_end - tau)
-            V = sv.closing_speed_hat(tau, tau + dt_try)
+            # BDF2 (variable step) written as backward Euler with a shifted "old" state:
+            # a0 e^{n+1} − a1 e^n + a2 e^{n−1} = Δτ f  ⇔  (e^{n+1} − ẽ)/(Δτ/a0) = f
+            bdf2 = bdf2_on and e_prev_step is not None
+            if bdf2:
+                w = dt_try / dtau_prev
+                a0, a1, a2 = (1 + 2 * w) / (1 + w), 1 + w, w * w / (1 + w)
+            else:
+                a0, a1, a2 = 1.0, 1.0, 0.0
+            e_base = (a1 * e - a2 * e_prev_step) / a0 if bdf2 else e
+            if case.piston is not None:
+                Xn1 = case.piston.displacement((tau + dt_try) * T) / sc.L
+                Xn = case.piston.displacement(tau * T) / sc.L
+                Xm = case.piston.displacement((tau - dtau_prev) * T) / sc.L if bdf2 else 0.0
+                V = (a0 * Xn1 - a1 * Xn + a2 * Xm) / dt_try
+            else:
+                V = 0.0
             # linear extrapolation as the Newton start
             guess = None
             if e_prev_step is not None and dtau_prev:
                 guess = e + (e - e_prev_step) * (dt_try / dtau_prev)
                 if np.any(guess <= 1.0 / sv.pb.phi_max) or np.any(guess <= 0):
                     guess = None
-            res = sv.step(e, dt_try, V, q, guess)
+            res = sv.step(e_base, dt_try / a0, V, q, guess)
             if res is None and guess is not None:
-                res = sv.step(e, dt_try, V, q, None)
+                res = sv.step(e_base, dt_try / a0, V, q, None)
+            est = None
             if res is not None:
                 e_new, S_new, F, q_new, info = res
                 change = float(np.max(np.abs(e_new - e) / e))
-                if change > 3 * rel and dt_try > 1e-14 * tau_end:
+                if e_prev_step is not None:
+                    # local error estimate: corrector minus linear predictor (BDF2 constant
+                    # ~1/3); the step is sized for est ≈ rtol
+                    pred = e + (e - e_prev_step) * (dt_try / dtau_prev)
+                    est = float(np.max(np.abs(e_new - pred) / e)) / 3.0
+                too_big = change > rel or (est is not None and est > 2.0 * rtol)
+                if too_big and dt_try > 1e-14 * tau_end:
                     res = None
             if res is None:
                 stats["rejected_steps"] += 1
-                dtau = dt_try * 0.3
+                dtau = dt_try * (0.3 if est is None else
+                                 min(0.5, max(0.1, 0.9 * (rtol / est) ** (1.0 / 3.0))))
                 if dtau < 1e-15 * max(tau_end, 1e-300):
                     phi = 1.0 / e
                     i = int(np.argmax(phi))
@@ -223,17 +247,16 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
             stats["steps"] += 1
             stats["min_dt_s"] = min(stats["min_dt_s"], dt_try * T)
             stats["max_dt_s"] = max(stats["max_dt_s"], dt_try * T)
+            # boundary kinematics, integrated with the same scheme as the profile
+            if case.piston is not None:
+                H_kin = 1.0 - case.piston.displacement((tau + dt_try) * T) / sc.L
+            else:
+                vel = q_new if case.scene == "pressure_filtration" else F[-1]
+                H_new = (a1 * H_kin - a2 * H_kin_prev + dt_try * vel) / a0
+                H_kin_prev, H_kin = H_kin, H_new
             e_prev_step, dtau_prev = e, dt_try
             tau += dt_try
             e, S, q = e_new, S_new, q_new
-            # boundary kinematics
-            if case.piston is not None:
-                H_kin = 1.0 - case.piston.displacement(tau * T) / sc.L
-            elif case.scene == "pressure_filtration":
-                H_kin += dt_try * q
-            else:
-                top_pos += dt_try * F[-1]
-                H_kin = top_pos
             H_sol = float(np.sum(e * dx))
             phi = info["phi"]
             mass_err = max(mass_err, abs(H_sol - H_kin) * phi[-1] / sv.Omega)
@@ -253,8 +276,8 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
                         need = math.ceil(N * num["min_delta_over_dz"] / rc)
                         fail_kind = "resolution"
                         raise ResolutionRefusal(
-                            f"the bulk-viscosity stress is {100 * frac[i]:.3g}% of the osmotic "
-                            f"pressure at z={zc:.4g} m (phi={phi[i]:.4g}, t={tau * T:.4g} s), "
+                            f"the bulk-viscosity stress is {100 * frac[i]:.3g}% of the scene stress "
+                            f"scale (max osmotic pressure, load or weight) at z={zc:.4g} m (phi={phi[i]:.4g}, t={tau * T:.4g} s), "
                             f"but the singular-perturbation length delta=sqrt(lambda/beta)="
                             f"{delta:.3g} m spans only {ratio[i]:.3g} cells (Delta z="
                             f"{dz[i] * sc.L:.3g} m); numerics.min_delta_over_dz="
@@ -301,7 +324,12 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
             if k_out < len(t_out) and tau >= t_out[k_out] * (1 - 1e-12):
                 record_output(tau, e, S, F, q, info)
                 k_out += 1
-            dtau = dt_try * min(2.0, max(0.3, 0.9 * rel / max(change, 1e-300)))
+            fac = 0.9 * rel / max(change, 1e-300)
+            if est is not None:
+                fac = min(fac, 0.9 * (rtol / max(est, 1e-300)) ** (1.0 / 3.0))
+            dtau = dt_try * min(2.0, max(0.3, fac))
+            if bdf2_on:
+                dtau = min(dtau, 2.2 * dt_try)  # variable-step BDF2 zero-stable for ratio < 2.41
             new = int(1000 * tau / tau_end)
             if new > shown:
                 bar.update(new - shown)

@@ -55,7 +55,6 @@ from __future__ import annotations
 
 import math
 import os
-import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -263,7 +262,7 @@ class MaterialSolver:
         self.stats = {"steps": 0, "rejected_steps": 0, "sweeps": 0, "linear_solves": 0,
                       "max_sweeps_in_step": 0, "min_dt_s": math.inf, "max_dt_s": 0.0,
                       "max_linear_residual": 0.0, "solver": "fipy LinearLUSolver (scipy)",
-                      "solver_tolerance": 1e-12, "time_scheme": "backward Euler",
+                      "solver_tolerance": 1e-12, "time_scheme": case.numerics.get("time_scheme", "bdf2"),
                       "max_vent_mismatch": 0.0}
         self._build_equation()
 
@@ -273,19 +272,13 @@ class MaterialSolver:
         The equation has no convection term, so the stale-stencil issue (fipy 1223) does not
         apply; ``tests/macro`` checks that the reused equation equals a freshly built one.
         """
-        from fipy import CellVariable, DiffusionTerm, FaceVariable, ImplicitSourceTerm, Variable
+        from fipy import CellVariable, DiffusionTerm, FaceVariable, ImplicitSourceTerm
 
         m = self.mesh
         self.S = CellVariable(mesh=m, value=0.0)
         self.Kface = FaceVariable(mesh=m, value=1.0)
         self.react = CellVariable(mesh=m, value=1.0)
         self.src = CellVariable(mesh=m, value=0.0)
-        self.SLv = Variable(0.0)
-        self.SRv = Variable(0.0)
-        if self.scene == "pressure_filtration":
-            self.S.constrain(self.SLv, m.facesLeft)
-        if self.scene == "compaction":
-            self.S.constrain(self.SRv, m.facesRight)
         self.eq = (DiffusionTerm(coeff=self.Kface, var=self.S)
                    - ImplicitSourceTerm(coeff=self.react, var=self.S) + self.src)
 
@@ -340,19 +333,27 @@ class MaterialSolver:
             if FR is not None:
                 grav[-1] = 0.0
             src = B / (A * dtau) + e_old / dtau - (grav[1:] - grav[:-1]) / dx
+            react = 1.0 / (A * dtau)
             if FL is not None:
                 src[0] -= FL / dx[0]
             if FR is not None:
                 src[-1] += FR / dx[-1]
+            # Dirichlet stress at a boundary face, F_b = K_b (S_P − S_b)/(Δω/2): written as
+            # implicit + explicit cell sources (FiPy constraints rebuild operator variables
+            # every sweep and are much slower)
+            if SL is not None:
+                c0 = 2.0 * Kf[0] / dx[0] ** 2
+                react[0] += c0
+                src[0] += c0 * SL
+            if SR is not None:
+                c1 = 2.0 * Kf[-1] / dx[-1] ** 2
+                react[-1] += c1
+                src[-1] += c1 * SR
             if self.rebuild_each_sweep:
                 self._build_equation()
             S = self.S
-            if SL is not None:
-                self.SLv.setValue(SL)
-            if SR is not None:
-                self.SRv.setValue(SR)
             self.Kface.setValue(Kf / self.Jf)
-            self.react.setValue(self.Jc / (A * dtau))
+            self.react.setValue(self.Jc * react)
             self.src.setValue(self.Jc * src)
             S.setValue(-Pi)
             self.eq.sweep(var=S, solver=self._solver)
@@ -410,7 +411,12 @@ class MaterialSolver:
         delta_hat = np.sqrt(np.maximum(eps, 0.0) * Kc / phi)
         ratio = delta_hat * phi / dx_cells
         visc = np.abs(eps * phi * info["edot"])
-        frac = visc / np.maximum(info["Pi"], 1e-300)
+        # compared with the scene's stress level: the largest osmotic pressure in the domain,
+        # the applied pressure or the weight of the solids (ΔρgΩ), so that a nearly
+        # stress-free dilute edge (Π → 0) does not count as a bulk-viscosity claim
+        scale = max(float(np.max(np.abs(info["Pi"]))), self.P_hat, abs(self.G) * self.Omega,
+                    1e-300)
+        frac = visc / scale
         return ratio, frac, delta_hat
 
 
