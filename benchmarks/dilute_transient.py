@@ -25,14 +25,17 @@ def run() -> dict:
         t = np.array([0.05, 1.0]) / abs(pe)
         cases.append((pe, t, transient_contact_nohi_laplace(t, pe, dps=20)))
     for pe, t, ref in cases:
-        for ppd in (10, 20, 40, 80):
+        for ppd in (10, 20, 40):
             for rich in (False, True):
-                for rtol in (1e-6, 1e-8):
+                for method, rtol in (("Radau", 1e-6), ("Radau", 1e-8), ("BDF", 1e-8),
+                                     ("laplace", 0.0)):
                     t0 = time.perf_counter()
-                    r = transient_compression(pe, t, hydrodynamics="none",
-                                              points_per_decade=ppd, richardson=rich, rtol=rtol)
+                    r = transient_compression(pe, t, hydrodynamics="none", method=method,
+                                              points_per_decade=ppd, richardson=rich,
+                                              rtol=rtol or 1e-8)
                     wall = time.perf_counter() - t0
                     rows.append({"pe": pe, "ppd": ppd, "richardson": rich, "rtol": rtol,
+                                 "method": method,
                                  "points": r.grid_points,
                                  "max_rel_err": float(np.max(np.abs(r.f_contact / ref - 1))),
                                  "wall_s": wall})
@@ -44,10 +47,11 @@ def main() -> None:
     ap.add_argument("--json", default=None)
     args = ap.parse_args()
     res = run()
-    print(f"{'Pe':>7s} {'ppd':>4s} {'Rich':>4s} {'rtol':>6s} {'points':>6s} {'max err':>9s} "
-          f"{'wall s':>7s}")
+    print(f"{'Pe':>7s} {'ppd':>4s} {'Rich':>4s} {'method':>7s} {'rtol':>6s} {'points':>6s} "
+          f"{'max err':>9s} {'wall s':>7s}")
     for r in res["rows"]:
-        print(f"{r['pe']:7.2g} {r['ppd']:4d} {str(r['richardson'])[0]:>4s} {r['rtol']:6.0e} "
+        print(f"{r['pe']:7.2g} {r['ppd']:4d} {str(r['richardson'])[0]:>4s} {r['method']:>7s} "
+              f"{r['rtol']:6.0e} "
               f"{r['points']:6d} {r['max_rel_err']:9.1e} {r['wall_s']:7.2f}")
     if args.json:
         with open(args.json, "w") as fh:

@@ -41,7 +41,7 @@ def _parser() -> argparse.ArgumentParser:
     p = sub.add_parser("transient", help="unsteady pair equation (eq. 2.26), both signs of Pe")
     p.add_argument("--pe", type=float, required=True)
     p.add_argument("--t", type=float, nargs="+", required=True, help="output times (b^2/2D)")
-    p.add_argument("--method", choices=("BDF", "Radau"), default="BDF")
+    p.add_argument("--method", choices=("BDF", "Radau", "laplace"), default="Radau")
     _hydro_args(p)
     p = sub.add_parser("temporal", help="no-HI pressure/shear autocorrelations (eqs 3.32, 5.14)")
     p.add_argument("--tau", type=float, nargs="+", required=True)

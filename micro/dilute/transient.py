@@ -35,7 +35,13 @@ import numpy as np
 from scipy import sparse
 from scipy.integrate import solve_ivp
 
-from micro.dilute._operator import assemble, far_gamma_steady, hydro_on_grid, make_grid
+from micro.dilute._operator import (
+    assemble,
+    far_gamma_steady,
+    hydro_on_grid,
+    make_grid,
+    solve_tridiagonal,
+)
 from micro.dilute._pairhydro import pair_hydro
 from micro.dilute.steady import default_eps
 
@@ -92,9 +98,9 @@ class TransientResult:
 def transient_compression(pe: float, t, bhat: float | None = None, hydrodynamics: str = "full",
                           n_points: int | None = None, r_max: float | None = None,
                           eps: float | None = None, points_per_decade: float = 40.0,
-                          rtol: float = 1e-8, atol: float = 1e-12, method: str = "BDF",
-                          keep_profiles: bool = False, richardson: bool = True
-                          ) -> TransientResult:
+                          rtol: float = 1e-8, atol: float = 1e-9, method: str = "Radau",
+                          keep_profiles: bool = False, richardson: bool = True,
+                          flux: str = "central") -> TransientResult:
     """Integrate eq. 2.26 from equilibrium (f = 0 at t = 0) with Pe switched on at t = 0⁺.
 
     Parameters
@@ -106,9 +112,19 @@ def transient_compression(pe: float, t, bhat: float | None = None, hydrodynamics
     bhat, hydrodynamics
         As in :func:`steady_compression`.
     n_points, r_max, eps, points_per_decade
-        Grid (default r_max: 1e6 in compression, 200·2·e^{Pe t_max} in expansion, ≤ 1e12).
+        Grid (default r_max: min(1e6, max(50, 2 + 60√t_max)) in compression,
+        400·e^{Pe t_max} in expansion, ≤ 1e12).
     rtol, atol, method
-        Passed to ``scipy.integrate.solve_ivp`` (stiff methods "BDF" or "Radau").
+        Passed to ``scipy.integrate.solve_ivp`` (stiff methods; "Radau", L-stable at all
+        orders, is the default: BDF is up to 10× slower at large |Pe|, where the advection
+        eigenvalues are far from the real axis).  ``method="laplace"`` instead inverts the
+        Laplace transform of the same semi-discrete system, (sV − L)F = c/s, with mpmath's de
+        Hoog algorithm (contact value only, ~1e-6 relative; much faster at |Pe| ≳ 1e3, where
+        the MOL needs thousands of steps).
+    flux : {"central", "sg"}
+        Face fluxes (see :func:`micro.dilute.steady_compression`); the exponentially fitted
+        one adds a numerical diffusion ~Pe ρ²Δu/2 that, in expansion, does not decay in the
+        co-moving variable ρ/e^{Pe t}, and is first order in the HI outer region.
     richardson : bool
         Repeat on the nested grid with half the spacing and extrapolate f(2, t) (the spatial
         error is O(Δu²); profiles are those of the fine grid).
@@ -120,14 +136,17 @@ def transient_compression(pe: float, t, bhat: float | None = None, hydrodynamics
     tt = np.atleast_1d(np.asarray(t, dtype=float))
     if tt.size == 0 or np.any(~np.isfinite(tt)) or np.any(tt <= 0):
         raise ValueError("t must be a non-empty list of finite times > 0")
-    if method not in ("BDF", "Radau"):
-        raise ValueError(f"method must be 'BDF' or 'Radau' (got {method!r})")
+    if method not in ("BDF", "Radau", "laplace"):
+        raise ValueError(f"method must be 'BDF', 'Radau' or 'laplace' (got {method!r})")
     order = np.argsort(tt)
     ts = tt[order]
     hyd = pair_hydro(hydrodynamics, bhat)
     expansion = pe > 0
     if r_max is None:
-        r_max = 1e6 if not expansion else max(1e3, 400.0 * np.exp(pe * ts[-1]))
+        # compression: nothing propagates beyond ~√t (diffusion) or the boundary layer, and
+        # a far boundary with huge advection speeds |Pe|R makes the system needlessly stiff
+        r_max = (min(1e6, max(50.0, 2.0 + 60.0 * np.sqrt(ts[-1]))) if not expansion
+                 else max(1e3, 400.0 * np.exp(pe * ts[-1])))
     if r_max > 1e12:
         raise ValueError(f"expansion up to Pe*t = {pe * ts[-1]:.3g} needs r_max = {r_max:.3g} "
                          "> 1e12; reduce t (allowed Pe*t_max <= ~21)")
@@ -136,7 +155,7 @@ def transient_compression(pe: float, t, bhat: float | None = None, hydrodynamics
     if n_points is None:
         n_points = int(max(64, np.ceil(points_per_decade * np.log10((r_max - 2 + eps) / eps))))
     runs = [n_points, 2 * n_points - 1] if richardson else [n_points]
-    Ys = [_mol(m, r_max, eps, hyd, pe, expansion, ts, method, rtol, atol) for m in runs]
+    Ys = [_mol(m, r_max, eps, hyd, pe, expansion, ts, method, rtol, atol, flux) for m in runs]
     inv = np.empty_like(order)
     inv[order] = np.arange(order.size)
     grid, Y = Ys[-1]
@@ -151,14 +170,15 @@ def transient_compression(pe: float, t, bhat: float | None = None, hydrodynamics
                            f=Y if keep_profiles else None)
 
 
-def _mol(n_points, r_max, eps, hyd, pe, expansion, ts, method, rtol, atol):
+def _mol(n_points, r_max, eps, hyd, pe, expansion, ts, method, rtol, atol, flux):
+    if method == "laplace":
+        return _laplace_contact(n_points, r_max, eps, hyd, pe, expansion, ts, flux)
     grid = make_grid(n_points, r_max, eps)
     h = hydro_on_grid(grid, hyd)
     gamma = far_gamma_steady(pe, r_max) if not expansion else -1.0 / r_max
     # expansion: central fluxes — the exponentially fitted (upwind-like) flux adds a numerical
     # diffusion ~Pe ρ²Δu/2 that does not decay in the co-moving variable ρ/e^{Pe t}
-    lower, diag, upper, rhs = assemble(grid, h, pe, gamma,
-                                       flux="central" if expansion else "sg")
+    lower, diag, upper, rhs = assemble(grid, h, pe, gamma, flux=flux)
     vol = grid.vol
     diag = diag + 3.0 * pe * vol
     n = grid.n
@@ -179,6 +199,40 @@ def _mol(n_points, r_max, eps, hyd, pe, expansion, ts, method, rtol, atol):
     if not sol.success:
         raise RuntimeError(f"transient integration failed: {sol.message}")
     return grid, sol.y.T
+
+
+def _laplace_contact(n_points, r_max, eps, hyd, pe, expansion, ts, flux):
+    """f(2, t) of the semi-discrete system by numerical inversion (see ``method='laplace'``)."""
+    import mpmath as mp
+
+    grid = make_grid(n_points, r_max, eps)
+    h = hydro_on_grid(grid, hyd)
+    gamma = far_gamma_steady(pe, r_max) if not expansion else -1.0 / r_max
+    lower, diag, upper, rhs = assemble(grid, h, pe, gamma, flux=flux)
+    vol = grid.vol
+    diag = diag + 3.0 * pe * vol
+    lower = lower.astype(complex)
+    upper = upper.astype(complex)
+    rhs_c = rhs.astype(complex)
+    if expansion:   # Dirichlet f(R) = 0
+        lower[-1] = 0.0
+        rhs_c[-1] = 0.0
+
+    def contact(s):
+        s = complex(s)
+        d = diag - s * vol
+        if expansion:
+            d = d.copy()
+            d[-1] = 1.0
+        f = solve_tridiagonal(lower, d, upper, rhs_c / s)
+        return mp.mpc(f[0])
+
+    out = np.empty((ts.size, grid.n))
+    out[:] = np.nan
+    with mp.workdps(15):
+        for i, t in enumerate(ts):
+            out[i, 0] = float(mp.re(mp.invertlaplace(contact, float(t), method="dehoog")))
+    return grid, out
 
 
 # ---------------------------------------------------------------------------------------------

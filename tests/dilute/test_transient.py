@@ -53,3 +53,20 @@ def test_expansion_contact_decay_and_collapse():
     # g varies from 0.04 to 0.93 over this range; the collapse defect is discretisation-limited
     assert np.max(np.abs(prof[0] - prof[1])) < 0.01
     assert r.g_contact[-1] < 1e-6 < r.g_contact[0] < 1e-2
+
+
+def test_mol_vs_laplace_inversion_of_the_same_system():
+    # two independent time treatments of the same semi-discrete operator (no HI, both signs)
+    for pe, t in ((-30.0, [0.003, 0.05]), (2.0, [0.05, 0.5])):
+        a = transient_compression(pe, t, hydrodynamics="none")
+        b = transient_compression(pe, t, hydrodynamics="none", method="laplace")
+        assert np.allclose(a.f_contact, b.f_contact, rtol=1e-6)
+
+
+def test_bad_transient_input():
+    with pytest.raises(ValueError):
+        transient_compression(0.0, [1.0], hydrodynamics="none")
+    with pytest.raises(ValueError):
+        transient_compression(-1.0, [-1.0], hydrodynamics="none")
+    with pytest.raises(ValueError):
+        transient_compression(5.0, [100.0], hydrodynamics="none")   # needs r_max > 1e12
