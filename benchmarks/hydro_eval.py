@@ -2,8 +2,9 @@
 
     python benchmarks/hydro_eval.py [--n 1000000] [--json OUT.json] [--solver-check 6]
 
-1. Speed: wall time of two_sphere_functions for n separations (log-uniform gaps 1e-7..100),
-   best of 3, with and without derivatives (numba kernel, one thread).
+1. Speed: CPU time (process_time, robust to a shared machine) of two_sphere_functions for n
+   separations (log-uniform gaps 1e-7..100), best of 3, for several output sets, and of
+   np.log(s)*np.sqrt(s) as a machine calibration (~5-10 ms per 1e6 on an idle modern core).
 2. Accuracy vs table size: the table is re-gridded from the stored solver samples with grid
    steps h in u = ln(xi) (h = 0.005 is the shipped table) and compared with
    (a) the exact bispherical X^A and G at 400 random separations 2.001..20 (true error) and
@@ -45,10 +46,17 @@ def bench_speed(n: int) -> dict:
     for label, kw in cases.items():
         best = math.inf
         for _ in range(3):
-            t = time.perf_counter()
+            t = time.process_time()
             two_sphere_functions(s, **kw)
-            best = min(best, time.perf_counter() - t)
+            best = min(best, time.process_time() - t)
         out[label] = best
+    # machine calibration: the same n through two NumPy transcendental ufuncs
+    best = math.inf
+    for _ in range(3):
+        t = time.process_time()
+        np.log(s) * np.sqrt(s)
+        best = min(best, time.process_time() - t)
+    out["calibration: numpy log(s)*sqrt(s)"] = best
     return {"n": n, "seconds": out, "numba_threads": int(os.environ.get("NUMBA_NUM_THREADS", 0))
             or None, "load_average": list(os.getloadavg())}
 

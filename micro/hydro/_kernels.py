@@ -24,20 +24,37 @@ PI = math.pi
 _G1 = np.array([0.5, 0.0, 3 * PI, 0.0, -3 * PI, 0.0, -PI, 0.0])
 _G2 = np.array([9.0 / 20.0, 0.0, -9 * PI / 5, 0.0, 9 * PI / 5, 0.0, 21 * PI / 10, 0.0])
 _SING = np.array([True, False, True, False, True, False, True, False])
+# table rows (basis functions, see _basis.NAMES) each output needs
+ROWS_NEEDED = {
+    "G": (0,), "x11a": (0, 1), "x12a": (0, 1), "X11A": (0, 1), "X12A": (0, 1),
+    "X11P": (2, 3), "X12P": (2, 3), "X11Q": (4, 5), "X12Q": (4, 5), "T11Q": (6, 7),
+    "T12Q": (6, 7), "W": (8, 11), "brownian_pressure": (8, 11), "W_thesis": (8, 11),
+    "XPxa_self": (0, 1, 2, 3), "XPxa_cross": (0, 1, 2, 3), "H": (10,), "y11a": (9, 10),
+    "y12a": (9, 10), "W_minus_1": (8, 11),
+}
+
+
+_ROWS = np.zeros((NOUT, 12), dtype=np.bool_)
+for _k, _name in enumerate(OUT_NAMES):
+    for _r in ROWS_NEEDED[_name]:
+        _ROWS[_k, _r] = True
+_F4 = 1.0 / (4.0 * PI)
+_F8 = 1.0 / (8.0 * PI)
+_T8 = 3.0 / (8.0 * PI)
 TRANS_LOGS = np.array([2 * PI, 2 * PI, 2 * PI, 0.0, 0.0, 6 * PI / 5])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, Td, dTd,
               W, dW, Wm1, Wth, PdG, dPdG, Ys, dYs, Hm, dHm, lv, ld):
     """Physical outputs and d/ds from the raw sums/differences (see module docstring)."""
     G = 1.0 / Xd
-    dG = -dXd / (Xd * Xd)
+    dG = -dXd * G * G
     xs = 1.0 / Xs
-    dxs = -dXs / (Xs * Xs)
-    f4 = 1.0 / (4.0 * PI)
-    f8 = 1.0 / (8.0 * PI)
-    t8 = 3.0 / (8.0 * PI)
+    dxs = -dXs * xs * xs
+    f4 = _F4
+    f8 = _F8
+    t8 = _T8
     lv[0] = G
     ld[0] = dG
     lv[1] = 0.5 * (xs + G)
@@ -88,7 +105,7 @@ def _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, 
 N_FAR = 20
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _horner(x, c):
     """sum_j c_j x^j and its x-derivative."""
     v = 0.0
@@ -99,7 +116,7 @@ def _horner(x, c):
     return v, dv
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _signed(c, sign):
     n = min(c.size, N_FAR)
     out = np.empty(n)
@@ -108,20 +125,15 @@ def _signed(c, sign):
     return out
 
 
-@njit(cache=True)
-def _series(x, c, sign):
-    """sum_j sign^j c_j x^j and its x-derivative (Horner), first N_FAR terms (unhoisted)."""
-    return _horner(x, _signed(c, sign))
 
-
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _mob(a, da, b, db, c, dc):
     det = a * c - b * b
     ddet = da * c + a * dc - 2 * b * db
     return 6 * PI * c / det, 6 * PI * (dc / det - c * ddet / (det * det))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _lub_basis(xi, lub, lubt, g, gu, ent, dent):
     L = -math.log(xi)
     for b in range(8):
@@ -160,16 +172,18 @@ def _lub_basis(xi, lub, lubt, g, gu, ent, dent):
     g[9], gu[9] = _mob(ent[3], dent[3], ent[4], dent[4], ent[5], dent[5])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _eval_chunk(j0, j1, xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE,
-                farxa, fary, farw, sel, want_der, vals, ders):
-    nb = tv.shape[0]
-    ntab = tv.shape[1]
+                farxa, fary, farw, sel, want_der, vals, ders, need):
+    # tv, td: table values / u-derivatives, shape (n_table, n_basis) (point-major, so that one
+    # evaluation touches two adjacent rows: the table does not fit in L2 and is accessed at random)
+    nb = tv.shape[1]
+    ntab = tv.shape[0]
     nsel = sel.size
     lv = np.empty(NOUT)
     ld = np.empty(NOUT)
-    g = np.empty(nb)
-    gu = np.empty(nb)
+    g = np.ones(nb)  # rows not needed stay at 1 (harmless in the assembly)
+    gu = np.ones(nb)
     ent = np.empty(6)
     dent = np.empty(6)
     cXd = _signed(farxa, 1.0)
@@ -239,10 +253,12 @@ def _eval_chunk(j0, j1, xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, f
                 d01 = (-6 * t2 + 6 * tau) / h
                 d11 = 3 * t2 - 2 * tau
                 for b in range(nb):
-                    a0 = tv[b, i]
-                    a1 = tv[b, i + 1]
-                    b0 = td[b, i]
-                    b1 = td[b, i + 1]
+                    if not need[b]:
+                        continue
+                    a0 = tv[i, b]
+                    a1 = tv[i + 1, b]
+                    b0 = td[i, b]
+                    b1 = td[i + 1, b]
                     g[b] = h00 * a0 + h10 * b0 + h01 * a1 + h11 * b1
                     gu[b] = d00 * a0 + d10 * b0 + d01 * a1 + d11 * b1
             ixi = 1.0 / xi
@@ -255,18 +271,21 @@ def _eval_chunk(j0, j1, xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, f
             Ts, dTs = g[6] * ixi, (gu[6] - g[6]) * ixi * ixi
             Td, dTd = g[7], gu[7] * ixi
             if s < 3.0:
-                W = g[8] * xi / (1.0 + xi)
-                dW = gu[8] / (1.0 + xi) + g[8] / ((1.0 + xi) * (1.0 + xi))
+                i1 = 1.0 / (1.0 + xi)
+                W = g[8] * xi * i1
+                dW = (gu[8] + g[8] * i1) * i1
                 Wm1 = W - 1.0
                 Wth = 3.0 * Wm1 + s * dW
             else:
-                s3 = s * s * s
-                Wm1 = -8.0 * g[11] / s3
+                i1 = 1.0 / s
+                i3 = i1 * i1 * i1
+                Wm1 = -8.0 * g[11] * i3
                 W = 1.0 + Wm1
-                dW = -8.0 * gu[11] * ixi / s3 + 24.0 * g[11] / (s3 * s)
-                Wth = -8.0 * gu[11] * ixi / (s * s)
-            PdG = g[2] / g[0]
-            dPdG = PdG * (gu[2] / g[2] - gu[0] / g[0]) * ixi
+                dW = -8.0 * gu[11] * ixi * i3 + 24.0 * g[11] * i3 * i1
+                Wth = -8.0 * gu[11] * ixi * i1 * i1
+            ig0 = 1.0 / g[0]
+            PdG = g[2] * ig0
+            dPdG = (gu[2] - g[2] * gu[0] * ig0) * ig0 * ixi
             Ys, dYs = g[9], gu[9] * ixi
             Hm, dHm = g[10], gu[10] * ixi
         _assemble(s, Xd, dXd, Xs, dXs, Pd, dPd, Ps, dPs, Qs, dQs, Qd, dQd, Ts, dTs, Td, dTd,
@@ -281,7 +300,7 @@ def _eval_chunk(j0, j1, xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, f
 CHUNK = 8192
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, error_model="numpy")
 def eval_kernel(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE, farxa,
                 fary, farw, sel, want_der):
     """Outputs ``sel`` (int64 indices into OUT_NAMES) at xi; derivatives only if ``want_der``.
@@ -293,11 +312,17 @@ def eval_kernel(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, far
     vals = np.empty((nsel, n))
     ders = np.empty((nsel if want_der else 0, n))
     nchunk = (n + CHUNK - 1) // CHUNK
+    nb = tv.shape[1]
+    need = np.zeros(nb, dtype=np.bool_)
+    for k in range(nsel):
+        for r in range(nb):
+            if _ROWS[sel[k], r]:
+                need[r] = True
     for c in prange(nchunk):
         j0 = c * CHUNK
         j1 = min(n, j0 + CHUNK)
         _eval_chunk(j0, j1, xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, farE,
-                    farxa, fary, farw, sel, want_der, vals, ders)
+                    farxa, fary, farw, sel, want_der, vals, ders, need)
     return vals, ders
 
 
@@ -318,6 +343,7 @@ def eval_reference(xi_arr, u0, h, tv, td, lub, lubt, s_max, xi_min, farA, farM, 
                    fary, farw):
     from . import _basis
 
+    tv, td = tv.T, td.T  # back to (n_basis, n_table)
     xi = np.asarray(xi_arr, dtype=float)
     s = 2.0 + xi
     n = s.size

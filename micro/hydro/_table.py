@@ -33,9 +33,11 @@ class Table:
     far_y: np.ndarray
     far_w: np.ndarray
     meta: dict
+    _vals_t: np.ndarray | None = None  # point-major copies for the kernel
+    _ders_t: np.ndarray | None = None
 
     def kernel_args(self) -> tuple:
-        return (self.u0, self.h, self.vals, self.ders, self.lub, self.lub_t, self.s_max,
+        return (self.u0, self.h, self._vals_t, self._ders_t, self.lub, self.lub_t, self.s_max,
                 self.xi_min, self.far_A, self.far_M, self.far_E, self.far_xa, self.far_y,
                 self.far_w)
 
@@ -54,8 +56,10 @@ def load_table(path: str | os.PathLike | None = None) -> Table:
             a.setflags(write=False)
             return a
 
-        return Table(path=str(p), u0=float(z["u0"]), h=float(z["h"]), vals=arr("vals"),
-                     ders=arr("ders"), lub=arr("lub"), lub_t=arr("lub_t"),
+        vals, ders = arr("vals"), arr("ders")
+        return Table(path=str(p), u0=float(z["u0"]), h=float(z["h"]), vals=vals,
+                     ders=ders, lub=arr("lub"), lub_t=arr("lub_t"),
                      s_max=float(z["s_max"]), xi_min=float(z["xi_min"]), far_A=arr("far_A"),
                      far_M=arr("far_M"), far_E=arr("far_E"), far_xa=arr("far_xa"),
-                     far_y=arr("far_y"), far_w=arr("far_w"), meta=json.loads(str(z["meta"])))
+                     far_y=arr("far_y"), far_w=arr("far_w"), meta=json.loads(str(z["meta"])),
+                     _vals_t=np.ascontiguousarray(vals.T), _ders_t=np.ascontiguousarray(ders.T))
