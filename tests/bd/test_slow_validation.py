@@ -80,11 +80,15 @@ def test_scaled_pressure_autocorrelation_collapses_on_eq_5_14():
 @pytest.mark.parametrize("phi", [0.2])
 def test_green_kubo_vs_tables_5_6_and_5_12(phi):
     """κᴮ and ηᴮ at φ = 0.2: N = 1000, Δτ = 2e-4, τ = 60 (3e5 steps, ≈ 3 CPU-minutes;
-    the thesis used τ = 4000).  Tolerance 3 combined standard errors ⊕ 10 % (tail-fit
-    systematics of such a short run)."""
+    the thesis used τ = 4000).  Tails: dilute time scale (s = 1), automatic window for the
+    pressure, (0.25, 1.0) for the shear (the automatic window ends at τ ≈ 0.3 in runs this
+    short, where the BD shear correlation still lies above the dilute curve, and the slower
+    dilute tail then overestimates ηᴮ by ≈ 40 %).  Tolerance 3 combined standard errors
+    ⊕ 10 % (tail-fit systematics of such a short run)."""
     k = _row("table5_6_bd_greenkubo_bulk_viscosity.csv", phi=phi)
     s = _row("table5_12_bd_greenkubo_shear_viscosity.csv", phi=phi)
-    r = equilibrium_run(phi, 1000, 2e-4, 300_000, seed=5, blocks=12, progress=False)
+    r = equilibrium_run(phi, 1000, 2e-4, 300_000, seed=5, blocks=12, progress=False,
+                        gk_window_shear=(0.25, 1.0))
     assert abs(r.kappa_B - k["kappaB_over_eta"]) < (3 * math.hypot(r.kappa_B_err, k["err"])
                                                     + 0.1 * k["kappaB_over_eta"])
     assert abs(r.eta_B - s["etaB_over_eta"]) < (3 * math.hypot(r.eta_B_err, s["err"])
