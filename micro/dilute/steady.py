@@ -64,7 +64,9 @@ class SteadyCompressionResult:
     kappa_B, kappa_P, kappa_E, kappa_total : float
         O(φ_b²) coefficients per φ_b² in units of η (eq. 2.38, re-derived).
     error_estimate : dict
-        Richardson error estimate of each scalar (|fine − coarse|/3).
+        |fine − coarse|/3 for each scalar: the error estimate of the *fine-grid* value, hence a
+        conservative bound for the reported extrapolated value (measured: the extrapolated
+        error is 10²–10⁴ times smaller, see benchmarks/dilute_steady.results.txt).
     grid_points : int
         Nodes of the finest grid.
     wall_time_s : float
