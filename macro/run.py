@@ -276,8 +276,9 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
                         need = math.ceil(N * num["min_delta_over_dz"] / rc)
                         fail_kind = "resolution"
                         raise ResolutionRefusal(
-                            f"the bulk-viscosity stress is {100 * frac[i]:.3g}% of the scene stress "
-                            f"scale (max osmotic pressure, load or weight) at z={zc:.4g} m (phi={phi[i]:.4g}, t={tau * T:.4g} s), "
+                            f"the bulk-viscosity stress is {100 * frac[i]:.3g}% of the scene "
+                            f"stress scale (max osmotic pressure, load or weight) at "
+                            f"z={zc:.4g} m (phi={phi[i]:.4g}, t={tau * T:.4g} s), "
                             f"but the singular-perturbation length delta=sqrt(lambda/beta)="
                             f"{delta:.3g} m spans only {ratio[i]:.3g} cells (Delta z="
                             f"{dz[i] * sc.L:.3g} m); numerics.min_delta_over_dz="

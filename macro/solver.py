@@ -262,7 +262,8 @@ class MaterialSolver:
         self.stats = {"steps": 0, "rejected_steps": 0, "sweeps": 0, "linear_solves": 0,
                       "max_sweeps_in_step": 0, "min_dt_s": math.inf, "max_dt_s": 0.0,
                       "max_linear_residual": 0.0, "solver": "fipy LinearLUSolver (scipy)",
-                      "solver_tolerance": 1e-12, "time_scheme": case.numerics.get("time_scheme", "bdf2"),
+                      "solver_tolerance": 1e-12,
+                      "time_scheme": case.numerics.get("time_scheme", "bdf2"),
                       "max_vent_mismatch": 0.0}
         self._build_equation()
 

@@ -4,6 +4,7 @@ Tolerances are stated per test with the reason; measured orders are printed (run
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -168,7 +169,7 @@ def test_compaction_equilibrium_both_models():
     from closures import default_closures
 
     cl = default_closures()
-    d = make_case("compaction", phi0=0.2, a=0.25e-6, H=20e-6, cells=60,
+    d = make_case("compaction", phi0=0.2, a=0.25e-6, H=20e-6, cells=80,
                   compaction={"acceleration_m_s2": 9.81}, end={"time_s": 3000.0},
                   model={"deviatoric_viscosity": False})
     d["suspension"]["density_difference_kg_m3"] = 1200.0
@@ -243,4 +244,13 @@ def test_reused_equation_equals_rebuilt():
 @pytest.mark.slow
 def test_grid_convergence_default_case():
     """Grid convergence of the default squeeze case (slow): printed in the benchmark too."""
-    from benchmarks.macro_convergence import run_table  # noqa: F401
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "bench", Path(__file__).resolve().parents[2] / "benchmarks" / "macro_convergence.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    t = mod.run_table(cells=(80, 160), ref=320, ratio=0.8)
+    for name, tab in t.items():
+        print(name, tab["rows"])
+        assert all(r.get("load_rel_error", 0) < 0.05 for r in tab["rows"])

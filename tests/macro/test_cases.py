@@ -1,0 +1,195 @@
+"""Case validation, CLI, closure coverage, visit recording, extremes, shipped cases."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import ROOT, make_case
+
+from macro import CaseError, ClosureCoverageError, RunFailed, load_case, run_case
+from macro.run import simulate
+from macro.verification import LinearClosures
+
+CASES = sorted((ROOT / "cases").glob("*.yaml"))
+
+
+def _squeeze(**kw):
+    return make_case("squeeze_filtration", piston={"speed_m_s": 0.2e-6},
+                     end={"compression_ratio": 0.9}, **kw)
+
+
+@pytest.mark.parametrize("mutate, needle", [
+    (lambda d: d.update(bogus=1), "bogus: unknown top-level key"),
+    (lambda d: d["suspension"].update(radius=1), "suspension.radius: unknown key"),
+    (lambda d: d["suspension"].pop("phi0"), "suspension.phi0: missing required key"),
+    (lambda d: d["suspension"].update(phi0=0.64), "suspension.phi0=0.64 must be below"),
+    (lambda d: d["suspension"].update(phi0=0.0), "suspension.phi0=0 "),
+    (lambda d: d["suspension"].update(solvent_viscosity_Pa_s=-1e-3),
+     "suspension.solvent_viscosity_Pa_s=-0.001 Pa s is outside the allowed range (0, 1000]"),
+    (lambda d: d["suspension"].update(particle_radius_m="0.5 s"), "is a time, but this key"),
+    (lambda d: d["suspension"].update(particle_radius_m="0.5 furlong"), "unknown unit"),
+    (lambda d: d["suspension"].update(temperature_K="hot"), "cannot read 'hot'"),
+    (lambda d: d["numerics"].update(cells=10.5), "numerics.cells: expected an integer"),
+    (lambda d: d["model"].update(bulk_viscosity="yes") if "model" in d else
+     d.update(model={"bulk_viscosity": "yes"}), "model.bulk_viscosity: expected true/false"),
+    (lambda d: d["end"].update(compression_ratio=0.4), "would compress the solids beyond"),
+    (lambda d: d.update(end={"time_s": 1e4}), "pass the filter"),
+    (lambda d: d.update(scene="squish"), "scene: expected one of"),
+    (lambda d: d.update(filtration={"applied_pressure_Pa": 1}), "block not allowed"),
+    (lambda d: d["piston"].update(table={"time_s": [0, 1], "speed_m_s": [1e-6, 2e-6]}),
+     "exactly one of speed_m_s"),
+])
+def test_validation_errors(mutate, needle):
+    d = _squeeze()
+    mutate(d)
+    with pytest.raises(CaseError) as exc:
+        load_case(d, phi_max=0.64)
+    assert needle in str(exc.value), str(exc.value)
+
+
+def test_units_strings_and_table():
+    d = _squeeze()
+    d["suspension"]["particle_radius_m"] = "500 nm"
+    d["geometry"]["height_m"] = "20 um"
+    d["piston"] = {"table": {"time_s": [0, 10, 20], "speed_m_s": ["0.1 um/s", 2e-7, 3e-7]}}
+    c = load_case(d, phi_max=0.64)
+    assert c.suspension["particle_radius_m"] == pytest.approx(5e-7)
+    # exact displacement of the piecewise-linear table at 20 s: 0.5*(1+2)*10 + 0.5*(2+3)*10
+    assert c.piston.displacement(20.0) == pytest.approx(4e-6)
+    assert c.end_time_s == pytest.approx(c.piston.time_for_displacement(2e-6))
+
+
+def test_shipped_cases_validate():
+    assert len(CASES) >= 5
+    scenes = {load_case(p).scene for p in CASES}
+    assert scenes == {"squeeze_filtration", "pressure_filtration", "constant_rate_filtration",
+                      "compaction"}
+
+
+def test_coverage_error_names_region_and_commands():
+    class Narrow(LinearClosures):
+        def bulk_viscosity(self, phi, pe):
+            if np.any(np.asarray(pe) < -1e-3):
+                raise ValueError("pe=-0.01 is outside the table's lower bound -0.001")
+            return super().bulk_viscosity(phi, pe)
+
+    d = _squeeze(cells=30)
+    d["model"] = {"deviatoric_viscosity": False}
+    case = load_case(d, phi_max=0.64)
+    with pytest.raises(ClosureCoverageError) as exc:
+        simulate(case, Narrow(phi0=0.3, kappa=10.0), viscous=True, progress=False)
+    msg = str(exc.value)
+    assert "phi in [" in msg and "Pe in [" in msg
+    assert "python -m macro needs" in msg and "python -m micro sweep SPEC.yaml" in msg
+
+
+def test_record_visits_and_constant_rate_mass():
+    d = make_case("constant_rate_filtration", cells=40, piston={"speed_m_s": 0.2e-6},
+                  end={"compression_ratio": 0.85})
+    r = run_case(load_case(d), record_visits=True, progress=False)
+    v = r.visited
+    assert v.ndim == 2 and v.shape[1] == 2 and v.shape[0] > 0
+    assert np.all((v[:, 0] > 0) & (v[:, 0] < 0.64))
+    assert np.all(v[:, 1] <= 1e-12)  # compression only: Pe ≤ 0
+    assert set(r.visited_per_model) == {"bulk_viscosity"}
+    for m in r.models.values():
+        assert m.mass_balance_error < 1e-12
+        assert m.metrics["final_pressure_Pa"] > 0
+
+
+@pytest.mark.parametrize("phi0, speed", [(0.01, 1e-6), (0.62, 1e-7), (0.3, 1e-8),
+                                         (0.3, 1e-4)])
+def test_extremes_converge_or_refuse(phi0, speed):
+    """φ0 from 0.01 to φ_max − 0.02 and piston speeds over four decades: either a complete run
+    with solids conserved, or a refusal that states the resolution needed."""
+    ratio = 0.98 if phi0 > 0.5 else 0.9
+    d = make_case("squeeze_filtration", phi0=phi0, cells=40, H=20e-6,
+                  piston={"speed_m_s": speed}, end={"compression_ratio": ratio},
+                  model={"baseline": False})
+    try:
+        r = run_case(load_case(d), progress=False)
+    except RunFailed as exc:
+        assert exc.kind == "resolution", str(exc)
+        assert "numerics.cells >=" in str(exc)
+        assert exc.partial is not None and not exc.partial.complete
+        return
+    m = r.models["bulk_viscosity"]
+    assert m.mass_balance_error < 1e-10
+    assert m.max_phi < 0.64
+
+
+@pytest.mark.parametrize("H", [2.5e-3, 5e-7])
+def test_delta_over_L_extremes(H):
+    """δ/L ≈ 1e-4 (long gap) to ≈ 1 (gap of a particle diameter): converged or refusal."""
+    d = make_case("squeeze_filtration", cells=30, H=H, piston={"speed_m_s": H * 1e-3},
+                  end={"compression_ratio": 0.95}, model={"baseline": False})
+    try:
+        r = run_case(load_case(d), progress=False)
+        assert r.models["bulk_viscosity"].mass_balance_error < 1e-10
+    except RunFailed as exc:
+        assert exc.kind == "resolution" and "delta" in str(exc)
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "macro", *args], capture_output=True,
+                          text=True, cwd=ROOT, timeout=600,
+                          env={**__import__("os").environ, "FIPY_SOLVERS": "scipy",
+                               "PYTHONPATH": str(ROOT)})
+
+
+def test_cli_run_json_and_validate(tmp_path):
+    import yaml
+
+    d = make_case("constant_rate_filtration", cells=30, piston={"speed_m_s": 0.2e-6},
+                  end={"compression_ratio": 0.9})
+    case = tmp_path / "c.yaml"
+    case.write_text(yaml.safe_dump(d))
+    p = _cli("run", str(case), "--out", str(tmp_path / "o"), "--json")
+    assert p.returncode == 0, p.stderr[-2000:]
+    s = json.loads(p.stdout)  # exactly one JSON object
+    assert s["scene"] == "constant_rate_filtration"
+    for m in ("bulk_viscosity", "diffusive_flux"):
+        for k in ("wall_time_s", "mass_balance_error", "min_delta_over_dz", "max_phi",
+                  "final_pressure_Pa", "solver"):
+            assert k in s["models"][m]
+    assert "closures" in s and "differences" in s
+    for f in ("results.h5", "summary.json", "profiles.png", "timeseries.png"):
+        assert (tmp_path / "o" / f).is_file()
+    import h5py
+
+    with h5py.File(tmp_path / "o" / "results.h5") as f:
+        assert f["bulk_viscosity/phi"].shape == f["diffusive_flux/sigma_p_Pa"].shape
+        assert "p_fluid_Pa" in f["bulk_viscosity"] and "u_p_m_s" in f["diffusive_flux"]
+    bad = tmp_path / "bad.yaml"
+    d["suspension"]["phi0"] = 0.7
+    bad.write_text(yaml.safe_dump(d))
+    p = _cli("validate", str(bad))
+    assert p.returncode == 2 and "suspension.phi0" in p.stderr
+    p = _cli("validate", str(ROOT / "cases" / "squeeze_filtration.yaml"), "--json")
+    assert p.returncode == 0 and json.loads(p.stdout)["ok"]
+
+
+def test_cli_partial_on_refusal(tmp_path):
+    import yaml
+
+    d = make_case("squeeze_filtration", cells=16, piston={"speed_m_s": 0.2e-6},
+                  end={"compression_ratio": 0.9})
+    case = tmp_path / "r.yaml"
+    case.write_text(yaml.safe_dump(d))
+    p = _cli("run", str(case), "--out", str(tmp_path / "o"), "--json")
+    assert p.returncode == 3
+    s = json.loads(p.stdout)
+    assert s["ok"] is False and s["error_kind"] == "resolution"
+    assert (tmp_path / "o" / "results.partial.h5").is_file()
+    assert (tmp_path / "o" / "summary.partial.json").is_file()
+    assert not (tmp_path / "o" / "results.h5").exists()
+
+
+def test_needs_dispatch_is_lazy():
+    from macro import cli
+
+    src = Path(cli.__file__).read_text()
+    assert "from macro.needs import main" in src
