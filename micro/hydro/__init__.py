@@ -146,7 +146,7 @@ class TwoSphereFunctions:
 
 
 def _tolist(a: np.ndarray, json_safe: bool) -> list:
-    a = np.asarray(a, dtype=float)
+    a = np.atleast_1d(np.asarray(a, dtype=float))
     if not json_safe:
         return a.tolist()
     return [float(x) if np.isfinite(x) else None for x in a.ravel()]
