@@ -179,3 +179,15 @@ def test_high_frequency_asymptotics_with_hi():
     assert abs(f5.real / (-1.5 * np.pi) - 1) < abs(f4.real / (-1.5 * np.pi) - 1) < 0.03
     assert (f5.imag - f4.imag) == pytest.approx(3 * np.log(10), rel=0.05)
     assert f_contact_high_frequency_full_hi(1e4).real * 1e4 == pytest.approx(-1.5 * np.pi)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("bhat", [B1, 1e5])
+@pytest.mark.parametrize("pe", [-1e4, -1e-5, 1e2])
+def test_transient_corners(bhat, pe):
+    from micro.dilute.transient import transient_compression
+
+    t = [1e-4, 1e-3] if abs(pe) >= 1 else [0.1, 10.0]
+    r = transient_compression(pe, t, bhat=bhat, method="laplace" if pe == -1e4 else "Radau")
+    assert np.all(np.isfinite(r.f_contact))
+    assert np.all(r.g_contact >= -1e-9)
