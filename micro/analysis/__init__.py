@@ -16,6 +16,7 @@ from .greenkubo import (
     CURVE_INTEGRALS,
     GreenKuboResult,
     choose_window,
+    d_hat_nohi,
     fit_tail,
     green_kubo_tail,
     pressure_curve_nohi,
@@ -34,7 +35,8 @@ __all__ = [
     "autocorrelation", "block_autocorrelations", "cross_correlation",
     "mean_square_displacement", "DiffusivityResult", "long_time_diffusivity", "MeanError",
     "block_error", "block_means", "blocking_error", "mean_of_runs", "CURVE_INTEGRALS",
-    "GreenKuboResult", "choose_window", "fit_tail", "green_kubo_tail", "pressure_curve_nohi",
+    "GreenKuboResult", "choose_window", "d_hat_nohi", "fit_tail", "green_kubo_tail",
+    "pressure_curve_nohi",
     "relaxation_time", "shear_curve_nohi", "trapezoid_from_zero", "PlanarDistribution",
     "RadialDistribution", "planar_distribution", "radial_distribution",
 ]

@@ -299,3 +299,17 @@ def relaxation_time(tau: np.ndarray, c: np.ndarray, T: float, tail: tuple | None
         num += float(np.trapezoid(u * g, u))
         den += float(np.trapezoid(g, u))
     return num / den
+
+
+def d_hat_nohi(phi, tau_fit, d_long, phi_c: float = 0.35, phi_ref: float = 0.05):
+    """Characteristic diffusivity D̂_NH(φ) of the temporal scaling, eq. 5.26.
+
+    D̂ = τ_fit(φ_ref)/τ_fit(φ) for φ < φ_c, and D∞(φ) τ_fit(φ_ref)/(D∞(φ_c) τ_fit(φ_c)) for
+    φ ≥ φ_c (continuous at φ_c), with ``tau_fit`` a callable fit of τ_κ(φ) (eq. 5.25; the
+    thesis's polynomial is not printed) and ``d_long`` a callable D∞ˢ(φ)/D.  The scaled time
+    is τ̂ = D̂ τ, i.e. the tail time scale s = 1/D̂ of :func:`green_kubo_tail`.
+    """
+    phi = np.asarray(phi, float)
+    low = tau_fit(phi_ref) / np.asarray(tau_fit(phi), float)
+    high = np.asarray(d_long(phi), float) * tau_fit(phi_ref) / (d_long(phi_c) * tau_fit(phi_c))
+    return np.where(phi < phi_c, low, high)

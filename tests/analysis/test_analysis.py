@@ -132,3 +132,17 @@ def test_green_kubo_fixed_timescale_amplitude_fit():
                          fix_timescale=1.0)
     assert gr.timescale == 1.0
     assert abs(gr.integral - 0.6 * 16 / 3) < 4 * gr.integral_err + 0.01
+
+
+def test_d_hat_eq_5_26_continuous_and_normalised():
+    from micro.analysis import d_hat_nohi
+
+    def tau_fit(p):
+        return 0.17 - 0.4 * np.asarray(p) + 0.6 * np.asarray(p) ** 2
+
+    def d_long(p):
+        return 1.0 / (1.0 + 2.0 * np.asarray(p))
+
+    assert d_hat_nohi(0.05, tau_fit, d_long) == pytest.approx(1.0)
+    lo, hi = d_hat_nohi([0.35 - 1e-9, 0.35], tau_fit, d_long)
+    assert lo == pytest.approx(hi, rel=1e-6)
