@@ -59,9 +59,12 @@ def _cs_components(phi, phi_switch=m.PHI_CS_SWITCH, phi_rcp=m.PHI_RCP):
             "dpi0_dphi": m.osmotic_pressure_derivative(phi, phi_switch, phi_rcp)}
 
 
-def _hi_components(phi, pe, pe_dependence="table", phi_rcp=m.PHI_RCP):
-    return {"kappa_B": sc.kappa_b_scaled_hi(phi, pe, pe_dependence, phi_rcp),
-            "kappa_H": sc.kappa_h_scaled_hi(phi, pe, pe_dependence, phi_rcp)}
+def _hi_components(phi, pe, pe_dependence="table", phi_rcp=m.PHI_RCP,
+                   constants="recomputed"):
+    return {"kappa_B": sc.kappa_b_scaled_hi(phi, pe, pe_dependence, phi_rcp,
+                                            constants=constants),
+            "kappa_H": sc.kappa_h_scaled_hi(phi, pe, pe_dependence, phi_rcp,
+                                            constants=constants)}
 
 
 def _nohi_components(phi, pe, phi_rcp=m.PHI_RCP, expansion="linear-response"):
@@ -141,7 +144,8 @@ _MODELS = [
     Model("scaled-hi", ("bulk_viscosity",), True,
           "kappa_B + kappa_H per eta with hydrodynamic interactions",
           "thesis eqs. 5.32, 5.44, 6.16-6.17", sc.kappa_total_scaled_hi,
-          {"pe_dependence": "table", "phi_rcp": m.PHI_RCP}, _hi_components),
+          {"pe_dependence": "table", "phi_rcp": m.PHI_RCP, "constants": "recomputed"},
+          _hi_components),
     Model("constant", ("bulk_viscosity", "shear_viscosity"), True,
           "a constant value (for verification runs)", "-", _constant, {"value": 0.0},
           pe_optional=True),

@@ -44,14 +44,37 @@ log = logging.getLogger(__name__)
 KAPPA_P_DILUTE_LINEAR_NOHI = 12.0
 #: No HI, Pe → −∞: f(2) → −4/3 (large-|Pe| form below eq. 2.29) so κᴾ/ηφ_b² = 4.
 KAPPA_P_DILUTE_HIGH_PE_NOHI = 4.0
-#: Full HI, linear response Brownian coefficient κᴮ/ηφ_b² (thesis eq. 5.32, from ch. 2;
-#: ch. 3 quotes 5.247 for the same quantity).
-KAPPA_B_DILUTE_LINEAR_HI = 5.348
+# With HI the project recomputes the thesis's numbers (micro.dilute, `python -m micro dilute
+# constants`, b̂ − 1 = 1e-6). Two differ: the thesis's Brownian-stress kernel (eqs. 2.34/2.38)
+# drops the cross terms of the full-configuration divergence −kT∇·(R_SU·R_FU⁻¹) (thesis eq. 2.6);
+# with them κᴮ(0) = 9.920, consistent with the thesis's own SD/ASDB-nf κᴮ/φ² ≈ 9 at φ = 0.05–0.1
+# (Tables 5.7–5.8), while the literal eq.-2.38 kernel reproduces 5.35. The Pe → −∞ κᴱ limit
+# (5.53 vs 5.03) depends on the near-contact functions (micro.hydro's are exact to 1e-8).
+# Both sets are kept; ``constants="recomputed"`` (default) or ``"thesis"`` chooses.
+
+#: Full HI, linear response Brownian coefficient κᴮ/ηφ_b², as printed (thesis eq. 5.32, from
+#: ch. 2; ch. 3 quotes 5.247).
+KAPPA_B_DILUTE_LINEAR_HI_THESIS = 5.348
+#: Same, recomputed with the full Brownian kernel by micro.dilute (b̂ → 1: 9.921).
+KAPPA_B_DILUTE_LINEAR_HI = 9.920
 #: Full HI, linear response direct hydrodynamic coefficient κᴱ/ηφ_b² (thesis eq. 5.44, §2.4).
-KAPPA_E_DILUTE_LINEAR_HI = 1.57
-#: Full HI, Pe → −∞: total dilute coefficient (κᴮ → 0, κᴾ → 0 as b̂ → 1), so this is κᴱ(−∞)
-#: per ηφ_b² (thesis §2.4, Fig. 2.7).
-KAPPA_E_DILUTE_HIGH_PE_HI = 5.03
+KAPPA_E_DILUTE_LINEAR_HI_THESIS = 1.57
+#: Same, recomputed by micro.dilute (agrees with the thesis to 0.9 %).
+KAPPA_E_DILUTE_LINEAR_HI = 1.5834
+#: Full HI, Pe → −∞: total dilute coefficient (κᴮ → 0, κᴾ → 0 as b̂ → 1), i.e. κᴱ(−∞) per
+#: ηφ_b², as printed (thesis §2.4, Fig. 2.7).
+KAPPA_E_DILUTE_HIGH_PE_HI_THESIS = 5.03
+#: Same, recomputed by micro.dilute at Pe = −1e4 (κᴱ = 5.533, total 5.535).
+KAPPA_E_DILUTE_HIGH_PE_HI = 5.533
+
+_CONSTANTS = {
+    "recomputed": {"linear": {"kappa_B": KAPPA_B_DILUTE_LINEAR_HI,
+                              "kappa_E": KAPPA_E_DILUTE_LINEAR_HI},
+                   "high": {"kappa_B": 0.0, "kappa_E": KAPPA_E_DILUTE_HIGH_PE_HI}},
+    "thesis": {"linear": {"kappa_B": KAPPA_B_DILUTE_LINEAR_HI_THESIS,
+                          "kappa_E": KAPPA_E_DILUTE_LINEAR_HI_THESIS},
+               "high": {"kappa_B": 0.0, "kappa_E": KAPPA_E_DILUTE_HIGH_PE_HI_THESIS}},
+}
 #: Volume fractions above which the compression scalings switch to D∞ˢ (eqs. 6.10, 6.17).
 PHI_SCALING_SWITCH_NOHI = 0.30
 PHI_SCALING_SWITCH_HI = 0.35
@@ -183,7 +206,8 @@ def _dilute_curve(path: str, quantity: str):
 
 
 def dilute_coefficient_hi(quantity: str, pe: ArrayLike, pe_dependence: str = "table",
-                          table_path: str | Path | None = None) -> FloatArray:
+                          table_path: str | Path | None = None,
+                          constants: str = "recomputed") -> FloatArray:
     """Dilute full-HI coefficient per ηφ_b² as a function of Pe.
 
     Parameters
@@ -193,14 +217,19 @@ def dilute_coefficient_hi(quantity: str, pe: ArrayLike, pe_dependence: str = "ta
     pe : array_like
         Pe_b (≤ 0 for compression; Pe > 0 gets the linear-response value).
     pe_dependence : {"table", "linear-response", "high-pe"}
-        "linear-response": the Pe → 0 constant (5.348 or 1.57); "high-pe": the Pe → −∞ limit
-        (κᴮ → 0 since the Brownian stress saturates, κᴱ → 5.03); "table": the dilute curve of
+        "linear-response": the Pe → 0 constant; "high-pe": the Pe → −∞ limit (κᴮ → 0 since the
+        Brownian stress saturates; κᴱ → its high-Pe constant); "table": the dilute curve of
         the shipped :mod:`micro.dilute` table at its smallest b̂ (closest to full HI), with the
-        linear-response value below its smallest |Pe| and for Pe > 0.
+        table's Pe = 0 value for Pe > 0 (expansion has no steady state).
+    constants : {"recomputed", "thesis"}
+        For the two constant modes: the values recomputed by micro.dilute (κᴮ 9.920, κᴱ 1.5834
+        and 5.533) or those printed in the thesis (5.348, 1.57, 5.03). The table is always
+        micro.dilute's.
     """
     p = _as_pe(pe)
-    linear = {"kappa_B": KAPPA_B_DILUTE_LINEAR_HI, "kappa_E": KAPPA_E_DILUTE_LINEAR_HI}
-    high = {"kappa_B": 0.0, "kappa_E": KAPPA_E_DILUTE_HIGH_PE_HI}
+    if constants not in _CONSTANTS:
+        raise ValueError(f"constants={constants!r}; choose 'recomputed' or 'thesis'")
+    linear, high = _CONSTANTS[constants]["linear"], _CONSTANTS[constants]["high"]
     if quantity not in linear:
         raise ValueError(f"quantity={quantity!r}; choose 'kappa_B' or 'kappa_E'")
     if pe_dependence == "linear-response":
@@ -231,48 +260,52 @@ def dilute_coefficient_hi(quantity: str, pe: ArrayLike, pe_dependence: str = "ta
 
 
 def kappa_b_scaled_hi(phi: ArrayLike, pe: ArrayLike, pe_dependence: str = "table",
-                      phi_rcp: float = PHI_RCP, table_path: str | Path | None = None
-                      ) -> FloatArray:
+                      phi_rcp: float = PHI_RCP, table_path: str | Path | None = None,
+                      constants: str = "recomputed") -> FloatArray:
     """Brownian bulk viscosity with HI for all φ, κᴮ/η (thesis eqs. 5.32, 6.16–6.17).
 
     ``κᴮ/η = φ² g₀/(D₀ˢ D̂_H) · κ̂ᴮ(P̂e)``, P̂e = Pe/D̂_H, κ̂ᴮ the dilute full-HI coefficient
-    (:func:`dilute_coefficient_hi`); κ̂ᴮ(0) = 5.348 reproduces eq. 5.32.
+    (:func:`dilute_coefficient_hi`); with ``constants="thesis"`` and linear response,
+    κ̂ᴮ(0) = 5.348 reproduces eq. 5.32 as printed; the default uses the recomputed 9.920.
     """
     p = _as_phi(phi, phi_rcp)
     d_hat = diffusivity_scale_hi(p, phi_rcp)
     pe_hat = _as_pe(pe) / d_hat
-    coeff = dilute_coefficient_hi("kappa_B", pe_hat, pe_dependence, table_path)
+    coeff = dilute_coefficient_hi("kappa_B", pe_hat, pe_dependence, table_path, constants)
     return (p**2 * contact_value(p, phi_rcp=phi_rcp)
             / (short_time_self_diffusivity(p, phi_rcp) * d_hat) * coeff)
 
 
 def kappa_h_scaled_hi(phi: ArrayLike, pe: ArrayLike, pe_dependence: str = "table",
-                      phi_rcp: float = PHI_RCP, table_path: str | Path | None = None
-                      ) -> FloatArray:
+                      phi_rcp: float = PHI_RCP, table_path: str | Path | None = None,
+                      constants: str = "recomputed") -> FloatArray:
     """Direct hydrodynamic bulk viscosity κᴴ/η for all φ (thesis eq. 5.44 and §6.5).
 
-    At equilibrium κᴴ₀ = 1.57 φ² Π̄₀(φ) (eq. 5.44: the dilute coefficient rescaled with the
-    osmotic pressure). In compression the thesis collapses the increase as
+    At equilibrium κᴴ₀ = κ̂ᴱ(0) φ² Π̄₀(φ): the dilute coefficient rescaled with the osmotic
+    pressure (eq. 5.44, κ̂ᴱ(0) = 1.57 there, 1.5834 recomputed).
+    In compression the thesis collapses the increase as
     (κᴴ − κᴴ₀) D̂_H/(κᴴ₀ g₀) = dilute (κ̂ᴱ(P̂e) − κ̂ᴱ(0))/κ̂ᴱ(0) (Figs. 6.18–6.19), so
 
         κᴴ = κᴴ₀ [1 + (g₀/D̂_H)(κ̂ᴱ(P̂e)/κ̂ᴱ(0) − 1)].
 
-    Dilute limits: 1.57φ² (Pe → 0) and 5.03φ² (Pe → −∞).
+    Dilute limits: κ̂ᴱ(0)φ² (Pe → 0) and κ̂ᴱ(−∞)φ² (Pe → −∞).
     """
     p = _as_phi(phi, phi_rcp)
     d_hat = diffusivity_scale_hi(p, phi_rcp)
     pe_hat = _as_pe(pe) / d_hat
-    kappa_h0 = KAPPA_E_DILUTE_LINEAR_HI * p**2 * osmotic_pressure(p, phi_rcp=phi_rcp)
-    coeff = dilute_coefficient_hi("kappa_E", pe_hat, pe_dependence, table_path)
+    linear_e = _CONSTANTS.get(constants, _CONSTANTS["recomputed"])["linear"]["kappa_E"]
+    kappa_h0 = linear_e * p**2 * osmotic_pressure(p, phi_rcp=phi_rcp)
+    coeff = dilute_coefficient_hi("kappa_E", pe_hat, pe_dependence, table_path, constants)
     # normalise by the same source's linear-response value (the table's own Pe → 0 value)
     zero_source = "table" if pe_dependence == "table" else "linear-response"
-    ratio = coeff / dilute_coefficient_hi("kappa_E", np.zeros(1), zero_source, table_path)
+    ratio = coeff / dilute_coefficient_hi("kappa_E", np.zeros(1), zero_source, table_path,
+                                          constants)
     return kappa_h0 * (1.0 + contact_value(p, phi_rcp=phi_rcp) / d_hat * (ratio - 1.0))
 
 
 def kappa_total_scaled_hi(phi: ArrayLike, pe: ArrayLike, pe_dependence: str = "table",
-                          phi_rcp: float = PHI_RCP, table_path: str | Path | None = None
-                          ) -> FloatArray:
+                          phi_rcp: float = PHI_RCP, table_path: str | Path | None = None,
+                          constants: str = "recomputed") -> FloatArray:
     """Interparticle bulk viscosity with HI, κᴮ + κᴴ (per η; excludes the (4/3)φ term)."""
-    return (kappa_b_scaled_hi(phi, pe, pe_dependence, phi_rcp, table_path)
-            + kappa_h_scaled_hi(phi, pe, pe_dependence, phi_rcp, table_path))
+    return (kappa_b_scaled_hi(phi, pe, pe_dependence, phi_rcp, table_path, constants)
+            + kappa_h_scaled_hi(phi, pe, pe_dependence, phi_rcp, table_path, constants))
