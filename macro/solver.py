@@ -231,7 +231,7 @@ class MaterialSolver:
         from fipy.solvers import LinearLUSolver
 
         self.rebuild_each_sweep = rebuild_each_sweep
-        self._solver = LinearLUSolver(tolerance=1e-12, iterations=10)
+        self._solver = LinearLUSolver(tolerance=1e-15, iterations=20)
 
         self.case = case
         self.sc = make_scales(case)
@@ -262,7 +262,7 @@ class MaterialSolver:
         self.stats = {"steps": 0, "rejected_steps": 0, "sweeps": 0, "linear_solves": 0,
                       "max_sweeps_in_step": 0, "min_dt_s": math.inf, "max_dt_s": 0.0,
                       "max_linear_residual": 0.0, "solver": "fipy LinearLUSolver (scipy)",
-                      "solver_tolerance": 1e-12,
+                      "solver_tolerance": 1e-15,
                       "time_scheme": case.numerics.get("time_scheme", "bdf2"),
                       "max_vent_mismatch": 0.0}
         self._build_equation()

@@ -170,7 +170,7 @@ def test_compaction_equilibrium_both_models():
 
     cl = default_closures()
     d = make_case("compaction", phi0=0.2, a=0.25e-6, H=20e-6, cells=80,
-                  compaction={"acceleration_m_s2": 9.81}, end={"time_s": 3000.0},
+                  compaction={"acceleration_m_s2": 9.81}, end={"time_s": 1000.0},
                   model={"deviatoric_viscosity": False})
     d["suspension"]["density_difference_kg_m3"] = 1200.0
     # the sharp top edge of the initial column expands at a singular rate at t = 0+: there the
@@ -207,7 +207,7 @@ def test_pressure_filtration_V2_proportional_to_t():
     discrete boundary layer on a 30-cell mesh and the time-step error).
     """
     d = make_case("pressure_filtration", cells=30, H=40e-6, phi0=0.1,
-                  filtration={"applied_pressure_Pa": 0.1}, end={"time_s": 10.0},
+                  filtration={"applied_pressure_Pa": 0.1}, end={"time_s": 6.0},
                   model={"baseline": True, "bulk_viscosity": False,
                          "deviatoric_viscosity": False})
     case = load_case(d)

@@ -1,0 +1,26 @@
+# Centrifugal compaction (constant acceleration 200 g, e.g. an analytical centrifuge cell):
+# 0.25 µm silica (density 2000 kg/m^3) in water, phi0 = 0.20 in a 50 µm column. The bottom
+# of the sediment is pressed to phi ≈ 0.62, near packing, where kappa and eta_p are large.
+# Deviatoric part off and claim threshold 10 % for the reasons given in compaction.yaml.
+scene: compaction
+title: "Centrifugal compaction at 200 g, silica a = 0.25 um, phi0 = 0.20"
+suspension:
+  particle_radius_m: 0.25e-6
+  solvent_viscosity_Pa_s: 8.9e-4
+  temperature_K: 298.15
+  phi0: 0.20
+  density_difference_kg_m3: 1000.0
+compaction:
+  acceleration_m_s2: 1962.0          # 200 g
+model:
+  bulk_viscosity: true
+  deviatoric_viscosity: false
+geometry:
+  height_m: 50.0e-6
+end:
+  time_s: 300.0
+numerics:
+  cells: 128
+  grading: 8.0
+  n_outputs: 6
+  claim_threshold: 0.1
