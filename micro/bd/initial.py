@@ -78,6 +78,7 @@ class DenseStateInfo:
     q6: float
     solid_fraction: float
     crystallised: bool
+    equilibrated: bool = True
 
     def to_dict(self) -> dict:
         """JSON-ready dict."""
@@ -125,6 +126,12 @@ def dense_state(n: int, phi: float, rng: np.random.Generator, dt: float = 2e-4,
     dt : BD step Δτ used for the equilibration (units b²/(2D)).
     pe : Péclet number of the compression (negative).
     equilibrate_tau : equilibration time τ at the target; default 2 + 20 φ² (≈ 8.7 at 0.58).
+
+    Returns the state and a :class:`DenseStateInfo`; ``equilibrated`` is False when the mean
+    pressures of the two quarters of the equilibration after its midpoint differ by more than
+    3 combined standard errors (then equilibrate longer).  Measured: φ = 0.58, N = 500,
+    default length: 24.86 → 24.23 ± 0.21 (still relaxing; Table 5.1 gives 21.55 ± 0.21), so
+    at φ ≥ 0.55 pass a longer ``equilibrate_tau`` (τ ≳ 50).
     """
     _check_n(n)
     _check_phi(phi)
@@ -164,5 +171,6 @@ def dense_state(n: int, phi: float, rng: np.random.Generator, dt: float = 2e-4,
         compress_pe=float(pe), compress_steps=int(csteps), equilibrate_tau=float(equilibrate_tau),
         min_separation=st.min_separation(), pressure_first_half=p1, pressure_second_half=p2,
         pressure_half_err=err, pressure_cs=float(carnahan_starling_pressure(phi)),
-        q6=bo.q6, solid_fraction=bo.solid_fraction, crystallised=bo.crystallised)
+        q6=bo.q6, solid_fraction=bo.solid_fraction, crystallised=bo.crystallised,
+        equilibrated=bool(abs(p1 - p2) < 3.0 * math.sqrt(2.0) * err))
     return st, info
