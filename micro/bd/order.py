@@ -8,8 +8,9 @@ g(r) in the dense fluid).  The global order parameter
 is ≈ 0.575 for a perfect fcc crystal and O(N_bonds^{-1/2}) (≈ 0.02 for N = 1000) in the fluid.
 The local criterion of ten Wolde, Ruiz-Montero & Frenkel (1996) marks a sphere solid-like
 when at least ``min_solid_bonds`` of its bonds have a normalised q₆(i)·q₆(j)* > ``d_c``.
-A state is flagged *crystallised* when Q₆ > 0.15 or more than 10 % of the spheres are
-solid-like (a dense fluid at φ = 0.55 has a few per cent).
+A state is flagged *crystallised* when Q₆ > max(0.15, 3/√N_bonds) (the second bound is
+three times the fluid's random-walk value, relevant for small N) or more than 10 % of the
+spheres are solid-like (a dense fluid at φ = 0.55 has a few per cent).
 """
 
 from __future__ import annotations
@@ -75,7 +76,7 @@ def bond_order(pos: np.ndarray, L: float, r_bond: float = 2.8, d_c: float = 0.7,
     cnt = np.bincount(i[solid_bond], minlength=n) + np.bincount(j[solid_bond], minlength=n)
     sf = float(np.mean(cnt >= min_solid_bonds))
     return BondOrder(q6=q6, solid_fraction=sf, mean_bonds=float(nb.mean()),
-                     crystallised=bool(q6 > 0.15 or sf > 0.10))
+                     crystallised=bool(q6 > max(0.15, 3.0 / np.sqrt(npair)) or sf > 0.10))
 
 
 def fcc_lattice(cells: int, phi: float) -> tuple[np.ndarray, float]:
