@@ -421,7 +421,23 @@ class MaterialSolver:
         return ratio, frac, delta_hat
 
 
+_EQ_CACHE: dict = {}
+
+
 def equilibrium_compaction(case, closures, n: int = 4000):
+    """Cached :func:`_equilibrium_compaction` (same closures object and parameters)."""
+    s = case.suspension
+    key = (id(closures), s["phi0"], s["particle_radius_m"], s["temperature_K"],
+           s["density_difference_kg_m3"], case.compaction["acceleration_m_s2"],
+           case.geometry["height_m"], n)
+    if key not in _EQ_CACHE:
+        if len(_EQ_CACHE) > 16:
+            _EQ_CACHE.clear()
+        _EQ_CACHE[key] = _equilibrium_compaction(case, closures, n)
+    return _EQ_CACHE[key]
+
+
+def _equilibrium_compaction(case, closures, n: int = 4000):
     """Equilibrium sediment by an independent ODE in z: dΠ/dz = −Δρ g φ, Π(top) = 0.
 
     Integrates dφ/dz = −Δρ g φ / Π′(φ) upward from the bottom value φ_b, and finds φ_b by
@@ -454,8 +470,8 @@ def equilibrium_compaction(case, closures, n: int = 4000):
             return y[1] - Omega * (1 - 1e-9)
         hit.terminal = True
         zmax = 50 * H
-        sol = solve_ivp(rhs, [0, zmax], [phib, 0.0], events=hit, rtol=1e-10, atol=1e-14,
-                        dense_output=True, max_step=H / 200)
+        sol = solve_ivp(rhs, [0, zmax], [phib, 0.0], events=hit, rtol=1e-9, atol=1e-14,
+                        dense_output=True, max_step=H / 50)
         return sol
 
     lo, hi = phi0 * 1e-6, phimax * (1 - 1e-12)

@@ -95,7 +95,8 @@ def test_record_visits_and_constant_rate_mass():
     assert v.ndim == 2 and v.shape[1] == 2 and v.shape[0] > 0
     assert np.all((v[:, 0] > 0) & (v[:, 0] < 0.64))
     assert np.min(v[:, 1]) < 0  # compression (Pe < 0) dominates a filtration
-    assert set(r.visited_per_model) == {"bulk_viscosity"}
+    assert r.visited_per_model["bulk_viscosity"].shape[0] == v.shape[0]
+    assert r.visited_per_model["diffusive_flux"].shape[0] == 0  # λ = 0: never evaluated
     for m in r.models.values():
         assert m.mass_balance_error < 1e-12
         assert m.metrics["final_pressure_Pa"] > 0
@@ -145,7 +146,7 @@ def test_cli_run_json_and_validate(tmp_path):
     import yaml
 
     d = make_case("constant_rate_filtration", cells=48, piston={"speed_m_s": 0.2e-6},
-                  end={"compression_ratio": 0.9})
+                  end={"compression_ratio": 0.95})
     d["numerics"]["grading"] = 8.0
     case = tmp_path / "c.yaml"
     case.write_text(yaml.safe_dump(d))

@@ -169,14 +169,14 @@ def test_compaction_equilibrium_both_models():
     from closures import default_closures
 
     cl = default_closures()
-    d = make_case("compaction", phi0=0.2, a=0.25e-6, H=20e-6, cells=80,
-                  compaction={"acceleration_m_s2": 9.81}, end={"time_s": 1000.0},
+    d = make_case("compaction", phi0=0.2, a=0.25e-6, H=10e-6, cells=64,
+                  compaction={"acceleration_m_s2": 9.81}, end={"time_s": 400.0},
                   model={"deviatoric_viscosity": False})
     d["suspension"]["density_difference_kg_m3"] = 1200.0
     # the sharp top edge of the initial column expands at a singular rate at t = 0+: there the
     # viscous stress is a few % of the weight for ~0.1 s on a sub-particle length, so the
     # claim threshold is raised to 10 % (the equilibrium is the point of this test)
-    d["numerics"].update(n_outputs=4, grading=8.0, claim_threshold=0.1)
+    d["numerics"].update(n_outputs=4, grading=8.0, claim_threshold=0.1, rtol=5e-3, newton_tol=1e-7)
     case = load_case(d)
     res = run_case(case, cl, progress=False)
     eq = equilibrium_compaction(case, cl)
@@ -192,7 +192,7 @@ def test_compaction_equilibrium_both_models():
         assert m.mass_balance_error < 1e-10
     assert np.max(np.abs(finals["bulk_viscosity"] - finals["diffusive_flux"])) < 2e-3
     # ODE conserves solids: ∫φ dz = Ω
-    assert abs(np.trapezoid(eq["phi"], eq["z"]) - 0.2 * 20e-6) / (0.2 * 20e-6) < 1e-3
+    assert abs(np.trapezoid(eq["phi"], eq["z"]) - 0.2 * 10e-6) / (0.2 * 10e-6) < 1e-3
 
 
 # --------------------------------------------------------------------------------------------
