@@ -18,7 +18,7 @@ model:
 geometry:
   height_m: 50.0e-6
 end:
-  time_s: 300.0
+  time_s: 40.0
 numerics:
   cells: 128
   grading: 8.0

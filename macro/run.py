@@ -307,7 +307,10 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
             ser["max_viscous_fraction"].append(float(np.max(frac)) if viscous else 0.0)
             ser["mass_error"].append(abs(H_sol - H_kin) * phi[-1] / sv.Omega)
             if case.scene == "compaction":
-                ser["interface"].append(_crossing(zc_all, phi, 0.5 * phi0, from_top=True))
+                zi = _crossing(zc_all, phi, 0.5 * phi0, from_top=True)
+                if not math.isfinite(zi) and phi[-1] > 0.5 * phi0:
+                    zi = float(zf[-1])  # sharp top edge: the top of the particle column
+                ser["interface"].append(zi)
                 pm = 0.5 * (phi0 + eq["phi_bottom"])
                 ser["sediment"].append(_crossing(zc_all, phi, pm, from_top=False))
                 ser["front"].append(math.nan)
@@ -448,6 +451,8 @@ def scene_metrics(case: Case, r: ModelResult, eq, phi_cake) -> dict[str, Any]:
     else:
         zi0 = H0
         zi_eq = _crossing(eq["z"], eq["phi"], 0.5 * phi0, from_top=True)
+        if not math.isfinite(zi_eq):
+            zi_eq = float(eq["solids_top_m"])
         zs_eq = _crossing(eq["z"], eq["phi"], 0.5 * (phi0 + eq["phi_bottom"]), from_top=False)
         t90 = _first_time(t, s["interface"], zi0 - 0.9 * (zi0 - zi_eq), above=False)
         phi_eq_on_grid = np.interp(z_last, eq["z"], eq["phi"], right=0.0)
