@@ -139,8 +139,8 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
     out: dict[str, list] = {k: [] for k in ("t", "z", "phi", "u", "S", "p", "lam")}
     ser: dict[str, list] = {k: [] for k in (
         "t", "H", "q", "S_left", "S_right", "load", "pressure", "filtrate", "front",
-        "interface", "sediment", "phi_left", "phi_right", "max_phi", "min_delta_over_dz",
-        "max_viscous_fraction", "mass_error")}
+        "interface", "sediment", "front_width", "phi_left", "phi_right", "max_phi",
+        "min_delta_over_dz", "max_viscous_fraction", "mass_error")}
     stats = sv.stats
     min_ratio_all = math.inf
     min_ratio_claim = math.inf
@@ -314,6 +314,7 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
                 pm = 0.5 * (phi0 + eq["phi_bottom"])
                 ser["sediment"].append(_crossing(zc_all, phi, pm, from_top=False))
                 ser["front"].append(math.nan)
+                ser["front_width"].append(math.nan)
             else:
                 ref = phi_cake if phi_cake is not None else phi[0]
                 lvl = phi0 + 0.5 * (ref - phi0)
@@ -323,6 +324,10 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
                 if case.scene != "squeeze_filtration" and phi[-1] >= lvl:
                     zfr = zf[-1]
                 ser["front"].append(zfr)
+                hi = phi_cake if phi_cake is not None else phi[0]
+                half = N // 2 if case.scene == "squeeze_filtration" else N
+                ser["front_width"].append(_front_width(zc_all[:half], phi[:half],
+                                                       float(np.min(phi[:half])), hi))
                 ser["interface"].append(math.nan)
                 ser["sediment"].append(math.nan)
             if k_out < len(t_out) and tau >= t_out[k_out] * (1 - 1e-12):
@@ -437,8 +442,8 @@ def scene_metrics(case: Case, r: ModelResult, eq, phi_cake) -> dict[str, Any]:
         slope = float(np.polyfit(np.log(t[sel]), np.log(s["filtrate"][sel]), 1)[0]) \
             if sel.sum() > 3 else math.nan
         c2 = float(np.median(s["filtrate"][sel] ** 2 / t[sel])) if sel.sum() > 3 else math.nan
-        # front width at half the cake-formation time
-        k = int(np.argmin(np.abs(r.t_out - 0.5 * tc))) if r.t_out.size else 0
+        # front width (10-90 %) at half the cake-formation time
+        k = int(np.argmin(np.abs(t - 0.5 * tc)))
         m.update(applied_pressure_Pa=case.filtration["applied_pressure_Pa"],
                  phi_cake=phi_cake, filtrate_volume_end_m3_per_m2=float(s["filtrate"][-1]),
                  final_filtrate_volume_equilibrium_m3_per_m2=V_inf,
@@ -447,7 +452,7 @@ def scene_metrics(case: Case, r: ModelResult, eq, phi_cake) -> dict[str, Any]:
                  time_to_90pct_final_state_s=t90,
                  remaining_fraction_to_equilibrium=float((s["H"][-1] - H_eq) / (H0 - H_eq)),
                  cake_formation_V2_over_t_m2_s=c2, log_V_log_t_slope=slope,
-                 front_width_m=_front_width(r.z[k], r.phi[k], phi0, phi_cake))
+                 front_width_m=float(s["front_width"][k]))
     else:
         zi0 = H0
         zi_eq = _crossing(eq["z"], eq["phi"], 0.5 * phi0, from_top=True)
