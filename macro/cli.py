@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import logging
 import sys
 from pathlib import Path
 
@@ -63,8 +62,6 @@ def main(argv: list[str] | None = None) -> int:
     from macro.run import RunFailed, run_case
     from macro.solver import ClosureCoverageError
 
-    if args.json:
-        logging.getLogger("closures").setLevel(logging.ERROR)
     out = Path(args.out) if args.out else Path("out") / Path(args.case).stem
     progress = False if (args.no_progress or args.json) else None
     try:

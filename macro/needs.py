@@ -504,6 +504,8 @@ def _parse_sets(items: list[str]) -> dict[str, Any]:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``python -m macro needs``; returns the exit status (2: bad input)."""
+    from macro.run import RunFailed
+
     args = _parser().parse_args(argv)
     try:
         res = needs(args.case, args.out, source=args.source, fidelity=args.fidelity,
@@ -513,6 +515,10 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         print(f"macro needs: {exc}", file=sys.stderr)
         return 2
+    except RunFailed as exc:
+        print(f"macro needs: the quick run on analytic closures stopped ({exc.kind}): {exc}",
+              file=sys.stderr)
+        return 3
     d = res.to_dict()
     if args.visits_out:
         tmp = Path(args.visits_out).with_name(f".{Path(args.visits_out).name}.tmp.npy")

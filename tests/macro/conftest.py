@@ -1,4 +1,4 @@
-"""Shared fixtures for macro tests: scipy FiPy solvers, quiet closure fallbacks, case maker."""
+"""Macro test set-up: scipy FiPy solvers, quiet closure fallbacks, helpers on sys.path."""
 
 import logging
 import os
@@ -7,23 +7,7 @@ from pathlib import Path
 
 os.environ["FIPY_SOLVERS"] = "scipy"
 ROOT = Path(__file__).resolve().parents[2]
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
+for path in (ROOT, Path(__file__).resolve().parent):
+    if str(path) not in sys.path:
+        sys.path.insert(0, str(path))
 logging.getLogger("closures").setLevel(logging.ERROR)
-
-WATER = {"solvent_viscosity_Pa_s": 8.9e-4, "temperature_K": 298.15}
-
-
-def make_case(scene: str, phi0: float = 0.3, a: float = 0.5e-6, H: float = 20e-6,
-              cells: int = 60, **blocks) -> dict:
-    """A case dict with water at 298 K; ``blocks`` override/add top-level blocks."""
-    d = {"scene": scene,
-         "suspension": {"particle_radius_m": a, "phi0": phi0, **WATER},
-         "geometry": {"height_m": H},
-         "numerics": {"cells": cells}}
-    for k, v in blocks.items():
-        if isinstance(v, dict) and isinstance(d.get(k), dict):
-            d[k] = {**d[k], **v}
-        else:
-            d[k] = v
-    return d

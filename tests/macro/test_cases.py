@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import ROOT, make_case
+from macro_helpers import ROOT, make_case
 
 from macro import CaseError, ClosureCoverageError, RunFailed, load_case, run_case
 from macro.run import simulate

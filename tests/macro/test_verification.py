@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import make_case
+from macro_helpers import make_case
 
 from macro import load_case, run_case
 from macro.run import simulate
