@@ -3,7 +3,8 @@
 A case is a YAML mapping (or a dict) with SI values; every numeric key names its unit and may
 also be given as ``"<number> <unit>"`` of the right dimension (:mod:`macro.units`). Unknown
 keys, missing keys, wrong types or units, and physically impossible values are refused before
-anything runs, with the key path and the allowed range. See ``docs/macro.md`` for the format.
+anything runs, with the key path and the allowed range. The README (macro section) has the
+format.
 """
 
 from __future__ import annotations
@@ -234,7 +235,7 @@ class PistonPath:
 
 @dataclass
 class Case:
-    """A validated case (all values SI). Built by :func:`load_case`; see docs/macro.md."""
+    """A validated case (all values SI), built by :func:`load_case` (format: README, macro)."""
 
     scene: str
     title: str

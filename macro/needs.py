@@ -67,7 +67,7 @@ FIDELITY: dict[str, dict[str, dict[str, Any]]] = {
                  "numerics": {"hydrodynamics": "none", "r_max": 1e5,
                               "points_per_decade": 80, "richardson": True}},
     },
-    # BD: cost per realisation ~ N x steps; see docs/sweep.md for measured rates
+    # BD: cost per realisation ~ N x steps; see the README (sweeps section) for measured rates
     "bd": {
         "low": {"n_phi": 5, "n_pe": 4, "pe_floor": 1e-2,
                 "numerics": {"n": 100, "runs": 8, "runs_per_point": 4}},

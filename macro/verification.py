@@ -1,6 +1,6 @@
 """Closure bundles with simple analytic forms, for verification against exact solutions.
 
-They implement the `Closures` contract of docs/CLOSURES_API.md (the methods macro uses), so
+They implement the `Closures` contract of closures.bundle (the methods macro uses), so
 the solver runs on them unchanged. Dimensionless as in the contract: Π/nkT, κ/η, η_p/η, K.
 """
 

@@ -8,9 +8,9 @@ harmonics Phi = sum_n B_n r^-(n+1) P_n(cos theta) (B_0 = point source):
     pressure mode  u_r = A_n (n+1) / (2(2n-1)) r^-n P_n,   u_theta = A_n (n-2)/(2n(2n-1)) r^-n T_n
     potential mode u_r = -(n+1) B_n r^-(n+2) P_n,          u_theta = -B_n r^-(n+2) T_n
 
-with T_n = sin(theta) P_n'(cos theta) (Lamb's general solution with n -> -(n+1); derived in
-docs/hydro.md).  Each sphere uses a local polar axis pointing at the other sphere, so the two
-spheres are mirror images and the 2x2 block system [L K; K L] splits into the "+" (both spheres
+with T_n = sin(theta) P_n'(cos theta) (Lamb's general solution with n -> -(n+1)).  Each
+sphere uses a local polar axis pointing at the other sphere, so the two spheres are mirror
+images and the 2x2 block system [L K; K L] splits into the "+" (both spheres
 do the same thing in their own frames: squeeze / common retreat; singular near contact) and
 "-" problems (L +- K) x = b.  K (the other sphere's modes on this sphere's surface) is built by
 Gauss-Legendre projection onto P_n and T_n in extended precision (numpy longdouble); each
