@@ -41,7 +41,6 @@ from __future__ import annotations
 import json
 import logging
 import os
-import tempfile
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -50,6 +49,8 @@ from typing import Any
 import h5py
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from closures.atomic import atomic_output
 
 log = logging.getLogger(__name__)
 
@@ -353,10 +354,7 @@ class ClosureTable:
     def write(self, path: str | os.PathLike) -> Path:
         """Write the table atomically (temporary file in the same folder, then rename)."""
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        os.close(fd)
-        try:
+        with atomic_output(path) as tmp:
             with h5py.File(tmp, "w") as f:
                 f.attrs["format_version"] = int(self.format_version)
                 f.attrs["quantities"] = json.dumps(list(self.quantities))
@@ -382,11 +380,6 @@ class ClosureTable:
                     ds = f.create_dataset(dname, data=arr)
                     for dim, scale in enumerate(scales):
                         ds.dims[dim].attach_scale(scale)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
         return path
 
     @classmethod

@@ -50,6 +50,8 @@ from typing import Any
 
 import numpy as np
 
+from closures.atomic import atomic_output
+
 PHI_RCP = 0.64
 PHI_CAP = {"dilute": 0.635, "bd": 0.6}
 
@@ -343,13 +345,10 @@ def rerun_case(case_raw: Mapping[str, Any], case_dir: Path, out_path: Path, tabl
 def _write_yaml(path: Path, data: Mapping[str, Any], header: str = "") -> None:
     import yaml
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "w", encoding="utf-8") as fh:
+    with atomic_output(path) as tmp, open(tmp, "w", encoding="utf-8") as fh:
         if header:
             fh.write("".join(f"# {line}\n" for line in header.splitlines()))
         yaml.safe_dump(dict(data), fh, sort_keys=False, default_flow_style=None, width=100)
-    os.replace(tmp, path)
 
 
 @dataclass
@@ -521,9 +520,8 @@ def main(argv: list[str] | None = None) -> int:
         return 3
     d = res.to_dict()
     if args.visits_out:
-        tmp = Path(args.visits_out).with_name(f".{Path(args.visits_out).name}.tmp.npy")
-        np.save(tmp, res.visited)
-        os.replace(tmp, args.visits_out)
+        with atomic_output(Path(args.visits_out)) as tmp:
+            np.save(tmp, res.visited)
         d["visits_out"] = str(args.visits_out)
     if args.json:
         print(json.dumps(d))

@@ -6,20 +6,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from closures.atomic import atomic_output
 from macro.run import RunResult, _jsonable
-
-
-def _atomic_path(final: Path):
-    fd, tmp = tempfile.mkstemp(prefix=final.name + ".", suffix=".tmp", dir=final.parent)
-    os.close(fd)
-    return Path(tmp)
 
 
 def summary_dict(result: RunResult, files: dict[str, str] | None = None) -> dict[str, Any]:
@@ -36,11 +29,9 @@ def summary_dict(result: RunResult, files: dict[str, str] | None = None) -> dict
 
 
 def write_json(obj: dict[str, Any], path: Path) -> None:
-    tmp = _atomic_path(path)
-    with open(tmp, "w") as f:
+    with atomic_output(path) as tmp, open(tmp, "w") as f:
         json.dump(obj, f, indent=2, allow_nan=False, default=str)
         f.write("\n")
-    os.replace(tmp, path)
 
 
 def write_h5(result: RunResult, path: Path) -> None:
@@ -49,28 +40,27 @@ def write_h5(result: RunResult, path: Path) -> None:
     series (every accepted step)."""
     import h5py
 
-    tmp = _atomic_path(path)
-    with h5py.File(tmp, "w") as f:
-        f.attrs["scene"] = result.case.scene
-        f.attrs["complete"] = bool(result.complete)
-        f.attrs["summary"] = json.dumps(summary_dict(result), default=str)
-        f.attrs["normalization"] = ("SI units; z along the squeeze axis / column, filter or "
-                                    "closed bottom at z = 0; sigma_p particle stress (negative "
-                                    "in compression); p_fluid dynamic fluid pressure")
-        for name, m in result.models.items():
-            g = f.create_group(name)
-            g.attrs["complete"] = bool(m.complete)
-            g.attrs["failure"] = m.failure or ""
-            for key, arr in (("t_s", m.t_out), ("z_m", m.z), ("omega_m", m.omega),
-                             ("phi", m.phi), ("u_p_m_s", m.u_p), ("sigma_p_Pa", m.sigma_p),
-                             ("p_fluid_Pa", m.p_fluid), ("lambda_over_eta", m.lam)):
-                g.create_dataset(key, data=np.asarray(arr, float))
-            sg = g.create_group("series")
-            for key, arr in m.series.items():
-                sg.create_dataset(key, data=np.asarray(arr, float))
-            if m.visited is not None:
-                g.create_dataset("visited_phi_pe", data=m.visited)
-    os.replace(tmp, path)
+    with atomic_output(path) as tmp:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["scene"] = result.case.scene
+            f.attrs["complete"] = bool(result.complete)
+            f.attrs["summary"] = json.dumps(summary_dict(result), default=str)
+            f.attrs["normalization"] = ("SI units; z along the squeeze axis / column, filter or "
+                                        "closed bottom at z = 0; sigma_p particle stress (negative "
+                                        "in compression); p_fluid dynamic fluid pressure")
+            for name, m in result.models.items():
+                g = f.create_group(name)
+                g.attrs["complete"] = bool(m.complete)
+                g.attrs["failure"] = m.failure or ""
+                for key, arr in (("t_s", m.t_out), ("z_m", m.z), ("omega_m", m.omega),
+                                 ("phi", m.phi), ("u_p_m_s", m.u_p), ("sigma_p_Pa", m.sigma_p),
+                                 ("p_fluid_Pa", m.p_fluid), ("lambda_over_eta", m.lam)):
+                    g.create_dataset(key, data=np.asarray(arr, float))
+                sg = g.create_group("series")
+                for key, arr in m.series.items():
+                    sg.create_dataset(key, data=np.asarray(arr, float))
+                if m.visited is not None:
+                    g.create_dataset("visited_phi_pe", data=m.visited)
 
 
 _SERIES_FOR_SCENE = {
@@ -112,9 +102,8 @@ def write_plots(result: RunResult, outdir: Path, suffix: str = "") -> list[str]:
     fig.suptitle(result.case.title, fontsize=10)
     fig.tight_layout()
     p = outdir / f"profiles{suffix}.png"
-    tmp = _atomic_path(p.with_suffix(".png"))
-    fig.savefig(tmp, dpi=110, format="png")
-    os.replace(tmp, p)
+    with atomic_output(p) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
     plt.close(fig)
     files.append(p.name)
 
@@ -138,9 +127,8 @@ def write_plots(result: RunResult, outdir: Path, suffix: str = "") -> list[str]:
         axes[-1].legend(fontsize=8)
     fig.tight_layout()
     p = outdir / f"timeseries{suffix}.png"
-    tmp = _atomic_path(p)
-    fig.savefig(tmp, dpi=110, format="png")
-    os.replace(tmp, p)
+    with atomic_output(p) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
     plt.close(fig)
     files.append(p.name)
     return files

@@ -59,13 +59,14 @@ import subprocess
 import sys
 import time
 import traceback
-import uuid
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from closures.atomic import atomic_output
 
 __all__ = [
     "SPEC_FORMAT_VERSION",
@@ -954,17 +955,8 @@ def _checksum(record: Mapping[str, Any]) -> str:
 
 
 def _atomic_write_text(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp")
-    try:
-        with open(tmp, "w", encoding="utf-8") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    with atomic_output(path, fsync=True) as tmp:
+        tmp.write_text(text, encoding="utf-8")
 
 
 def write_point(path: Path, record: dict[str, Any]) -> None:

@@ -10,12 +10,13 @@ import json
 import os
 import platform
 import subprocess
-import tempfile
 import time
 from pathlib import Path
 
 import h5py
 import numpy as np
+
+from closures.atomic import atomic_output
 
 FORMAT_VERSION = 1
 
@@ -65,10 +66,7 @@ def atomic_h5(path: str | os.PathLike, datasets: dict, attrs: dict) -> Path:
     """Write ``datasets`` (name → array) and ``attrs`` (JSON-encoded when not scalar) to HDF5
     atomically."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    with atomic_output(path) as tmp:
         with h5py.File(tmp, "w") as f:
             f.attrs["format_version"] = FORMAT_VERSION
             for k, v in attrs.items():
@@ -81,11 +79,6 @@ def atomic_h5(path: str | os.PathLike, datasets: dict, attrs: dict) -> Path:
                     continue
                 f.create_dataset(k, data=np.asarray(v), compression="gzip"
                                  if np.asarray(v).size > 1000 else None)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
     return path
 
 

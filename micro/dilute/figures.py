@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from closures.atomic import atomic_output
+
 __all__ = ["make_figures"]
 
 
@@ -26,10 +28,9 @@ def _plt():
 
 def _save(fig, out: Path, name: str, paths: list) -> None:
     p = out / f"{name}.png"
-    tmp = out / f".{name}.tmp.png"
     fig.tight_layout()
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, p)
+    with atomic_output(p) as tmp:
+        fig.savefig(tmp, dpi=110)
     paths.append(p)
     fig.clf()
 

@@ -20,12 +20,13 @@ import json
 import math
 import os
 import subprocess
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 from numpy.polynomial import chebyshev as C
+
+from closures.atomic import atomic_output
 
 from . import _basis, _bispherical, _lamb, _recurrence
 
@@ -204,15 +205,11 @@ def generate(out: str | os.PathLike = DEFAULT_PATH, n_panels: int = 10, degree: 
         "wall_s": round(time.time() - t0, 1),
     }
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=out.parent, suffix=".npz.tmp")
-    os.close(fd)
-    with open(tmp, "wb") as fh:
+    with atomic_output(out) as tmp, open(tmp, "wb") as fh:
         np.savez_compressed(
             fh, u0=u_min, h=hh, vals=vals, ders=ders, lub=lub, lub_t=lub_t, s_max=S_MAX,
             xi_min=XI_TABLE_MIN, far_A=far["A"], far_M=far["M"], far_E=far["E"], far_xa=fxa,
             far_y=FAR_Y, far_w=far_w,
             edges=edges, cheb=cheb, sample_u=u_all,
             **{f"sample_{k}": v for k, v in samples.items()}, meta=json.dumps(meta))
-    os.replace(tmp, out)
     return meta

@@ -6,9 +6,10 @@ import argparse
 import json
 import os
 import sys
-import tempfile
 
 import numpy as np
+
+from closures.atomic import atomic_output
 
 EVAL_KEYS = ("s", "G", "H", "x11a", "x12a", "y11a", "y12a", "X11A", "X12A", "X11P", "X12P",
              "X11Q", "X12Q", "T11Q", "T12Q")
@@ -116,12 +117,9 @@ def make_figure(out: str) -> dict:
     a.set_xlabel("s")
     a.legend()
     fig.tight_layout()
-    d = os.path.dirname(os.path.abspath(out))
-    fd, tmp = tempfile.mkstemp(dir=d, suffix=".png.tmp")
-    os.close(fd)
-    fig.savefig(tmp, dpi=110, format="png")
+    with atomic_output(out) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
     plt.close(fig)
-    os.replace(tmp, out)
     return {"out": os.path.abspath(out), "n": int(s.size)}
 
 

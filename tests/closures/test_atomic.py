@@ -1,0 +1,24 @@
+"""closures.atomic.atomic_output: rename on success, untouched target and no debris on error."""
+
+import pytest
+
+from closures.atomic import atomic_output
+
+
+def test_success_renames_and_keeps_suffix(tmp_path):
+    target = tmp_path / "sub" / "plot.png"
+    with atomic_output(target) as tmp:
+        assert tmp.parent == target.parent and tmp.suffix == ".png" and tmp != target
+        tmp.write_bytes(b"new")
+    assert target.read_bytes() == b"new"
+    assert [p.name for p in target.parent.iterdir()] == ["plot.png"]
+
+
+def test_failure_leaves_old_file_and_no_temporary(tmp_path):
+    target = tmp_path / "result.json"
+    target.write_text("old")
+    with pytest.raises(RuntimeError), atomic_output(target, fsync=True) as tmp:
+        tmp.write_text("half")
+        raise RuntimeError("interrupted")
+    assert target.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["result.json"]
