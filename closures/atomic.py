@@ -15,18 +15,21 @@ from pathlib import Path
 
 
 @contextmanager
-def atomic_output(path: str | os.PathLike, fsync: bool = False) -> Iterator[Path]:
+def atomic_output(path: str | os.PathLike, fsync: bool = False,
+                  keep_suffix: bool = False) -> Iterator[Path]:
     """Yield a temporary path next to ``path``; rename it to ``path`` if the block succeeds.
 
-    The temporary file keeps ``path``'s suffix (some writers, e.g. matplotlib, pick the format
-    from it). On any exception the temporary file is removed and ``path`` is left as it was.
-    With ``fsync=True`` the data are flushed to disk before the rename (for point files that
-    must survive a power cut or a killed batch job).
+    The temporary name is hidden and ends in ``.tmp``, so a glob for the real files (e.g.
+    ``*.json``) never sees a file still being written; ``keep_suffix=True`` ends it in
+    ``.tmp<suffix>`` instead, for writers that insist on the suffix (``numpy.save`` appends
+    ``.npy`` otherwise). On any exception the temporary file is removed and ``path`` is left as
+    it was. With ``fsync=True`` the data are flushed to disk before the rename (for point
+    files that must survive a power cut or a killed batch job).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, name = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}",
-                                dir=path.parent)
+    suffix = f".tmp{path.suffix}" if keep_suffix else ".tmp"
+    fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=path.parent)
     os.close(fd)
     tmp = Path(name)
     try:

@@ -520,7 +520,7 @@ def main(argv: list[str] | None = None) -> int:
         return 3
     d = res.to_dict()
     if args.visits_out:
-        with atomic_output(Path(args.visits_out)) as tmp:
+        with atomic_output(Path(args.visits_out), keep_suffix=True) as tmp:
             np.save(tmp, res.visited)
         d["visits_out"] = str(args.visits_out)
     if args.json:

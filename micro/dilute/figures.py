@@ -30,7 +30,7 @@ def _save(fig, out: Path, name: str, paths: list) -> None:
     p = out / f"{name}.png"
     fig.tight_layout()
     with atomic_output(p) as tmp:
-        fig.savefig(tmp, dpi=110)
+        fig.savefig(tmp, dpi=110, format="png")
     paths.append(p)
     fig.clf()
 
