@@ -2,12 +2,16 @@
 
 Each sub-command lives in its own subpackage's ``cli`` module and is imported only when
 chosen, so ``python -m micro hydro ...`` does not compile the Brownian-dynamics kernels.
+Negative numbers in scientific notation (``--pe -1e4``) are protected from argparse here,
+once for every sub-command.
 """
 
 from __future__ import annotations
 
 import importlib
 import sys
+
+from closures.cli_util import protect_negative_numbers
 
 SUBCOMMANDS = {
     "hydro": ("micro.hydro.cli", "two-sphere hydrodynamic functions"),
@@ -24,7 +28,7 @@ def main(argv: list[str] | None = None) -> int:
         lines = [f"  {name:8s} {help_}" for name, (_, help_) in SUBCOMMANDS.items()]
         print("usage: python -m micro {" + ",".join(SUBCOMMANDS) + "} ...\n\n" + "\n".join(lines))
         return 0 if argv else 2
-    name, rest = argv[0], argv[1:]
+    name, rest = argv[0], protect_negative_numbers(argv[1:])
     if name not in SUBCOMMANDS:
         print(f"micro: unknown sub-command {name!r}; choose one of {', '.join(SUBCOMMANDS)}",
               file=sys.stderr)

@@ -11,7 +11,8 @@ import pytest
 from micro.bd import bond_order, compression_run, equilibrium_run, fcc_lattice
 from micro.bd.cli import main as cli_main
 
-THESIS = Path("/work/shared/reference/thesis")
+# the thesis tables live in the shared folder beside the repository (DESIGN.md)
+THESIS = Path(__file__).resolve().parents[3] / "shared" / "reference" / "thesis"
 
 
 def _table(name):

@@ -21,7 +21,8 @@ from micro.bd import (
 )
 
 pytestmark = pytest.mark.slow
-THESIS = Path("/work/shared/reference/thesis")
+# the thesis tables live in the shared folder beside the repository (DESIGN.md)
+THESIS = Path(__file__).resolve().parents[3] / "shared" / "reference" / "thesis"
 
 
 def _table(name):

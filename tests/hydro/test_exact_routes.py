@@ -2,7 +2,7 @@
 
 Routes: exact bispherical series (X^A), Jeffrey-Onishi recurrence (exact rationals and float64),
 Lamb two-sphere solver.  Published/independent numbers are those quoted (with their sources) in
-the project's research note /work/shared/notes/two-sphere-functions.md.
+the project's research note shared/notes/two-sphere-functions.md.
 """
 
 from __future__ import annotations
