@@ -154,13 +154,16 @@ def oscillatory_curve(alphas, bhat: float | None = None, hydrodynamics: str = "f
 # ---------------------------------------------------------------------------------------------
 # high-frequency asymptotics with hydrodynamics (eqs 3.43, 3.50–3.51)
 # ---------------------------------------------------------------------------------------------
-def lubrication_c0(bhat: float = 1.0 + 1e-12, xi: float = 1e-4) -> float:
+def lubrication_c0(xi: float = 1e-7) -> float:
     """Constant c₀ of the near-contact disturbance velocity (eq. 3.38), from micro.hydro.
 
-    b̂ v′ = −(2 + 3ξ ln ξ − c₀ ξ) + O(ξ²), ξ = s − 2; evaluated as
-    c₀ = (b̂v′ + 2 + 3ξ ln ξ)/ξ at small ξ (b̂ v′ = s(W − 1) exactly, any b̂).  The thesis
-    quotes c₀ = 4.0653.
+    b̂ v′ = −(2 + 3ξ ln ξ − c₀ ξ) + O(ξ² ln² ξ), ξ = s − 2; evaluated as
+    c₀ = (b̂v′ + 2 + 3ξ ln ξ)/ξ at small ξ (b̂ v′ = s(W − 1) exactly, for any b̂). The
+    remainder makes this 4.9961 at ξ = 1e-4, 5.0302 at 1e-6 and 5.0308 at the default 1e-7
+    (the limit is 5.0309, README micro.hydro); the thesis quotes c₀ = 4.0653.
     """
+    if not 0.0 < xi <= 1e-2:
+        raise ValueError(f"xi={xi} is outside the allowed range (0, 1e-2]")
     hyd = PairHydro("full", 1.0)
     s = 2.0 + xi
     _, W, _ = hyd.evaluate(np.array([s]))

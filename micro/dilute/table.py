@@ -5,7 +5,8 @@ Files (written with :class:`closures.ClosureTable`, source ``"dilute"``):
 * ``dilute_kappa.h5`` — axes ``bhat`` (1 + 1e-6 … 1e5) × ``pe`` (−1e4 … −1e-5 and 0);
   quantities ``kappa_B``, ``kappa_P``, ``kappa_E``, ``kappa_total`` (per φ_b², units of η,
   D = kT/6πηa), ``f_contact`` (g = 1 + Pe f), and ``kappa_B_eq238`` (κᴮ with the thesis's
-  literal eq.-2.38 self-only kernel, for comparison only); errors = Richardson estimates.
+  literal eq.-2.38 self-only kernel, for comparison only; single grid, no error stored);
+  errors = Richardson estimates.
 * ``dilute_kappa_nohi.h5`` — axis ``pe``; hard spheres of radius b without HI
   (D = kT/6πηb): ``kappa_P`` (= κ total) and ``f_contact``; errors = |numerical − eq. 2.29|.
 """
@@ -63,7 +64,9 @@ def write_tables(out_dir: str | os.PathLike = "closures/data", quick: bool = Fal
     pe = np.unique(np.concatenate([pe, [0.0]]))
     names = ("kappa_B", "kappa_P", "kappa_E", "kappa_total", "f_contact", "kappa_B_eq238")
     vals = {k: np.zeros((bh.size, pe.size)) for k in names}
-    errs = {k: np.zeros((bh.size, pe.size)) for k in names}
+    # kappa_B_eq238 comes from a single-grid solve (brownian_kernel_variants, ~1.5e-4
+    # relative): it carries no error estimate rather than borrowing kappa_B's
+    errs = {k: np.zeros((bh.size, pe.size)) for k in names[:5]}
     t0 = time.perf_counter()
     for i, b in enumerate(tqdm(bh, disable=None, desc="dilute table (bhat)")):
         for j, p in enumerate(pe):
@@ -73,7 +76,6 @@ def write_tables(out_dir: str | os.PathLike = "closures/data", quick: bool = Fal
                 errs[k][i, j] = r.error_estimate.get(k, 0.0)
             v = brownian_kernel_variants(p, b)
             vals["kappa_B_eq238"][i, j] = v["kappa_B_thesis_2_38"]
-            errs["kappa_B_eq238"][i, j] = errs["kappa_B"][i, j]
     wall = time.perf_counter() - t0
     prov = {"package": "bulkvisc", "version": __version__, "git_revision": _git_rev(),
             "generator": "micro.dilute.table.write_tables (scripts/make_dilute_table.py)",

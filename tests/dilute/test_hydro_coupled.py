@@ -28,13 +28,10 @@ def test_osmotic_pressure_is_1_plus_4phi_for_any_hydrodynamics(bhat):
     from micro.dilute.stress import osmotic_pressure_equilibrium
 
     o = osmotic_pressure_equilibrium(bhat=bhat)
-    # flux form: exact telescoping of the divergence (4 W g(2) + 4(1 - W)) -> 4 to rounding
-    assert o.coefficient == pytest.approx(4.0, abs=1e-10)
-    # independent quadrature of the pointwise divergence W_thesis (log-singular at contact)
+    # The flux form (o.coefficient) telescopes to 4W g(2) + 4(1 − W) = 4 for any W, so it is
+    # an identity, not a test. The real check is the independent quadrature of the pointwise
+    # divergence W_thesis (log-singular at contact; quadrature error < 1e-4).
     assert o.coefficient_quadrature == pytest.approx(4.0, abs=1e-4)
-    # without renormalising the far-field Stokeslet-pressure monopole: 1 + 4 phi_b - phi_a
-    u = osmotic_pressure_equilibrium(bhat=bhat, renormalise=False)
-    assert u.coefficient == pytest.approx(4.0 - bhat**-3, abs=1e-10)
 
 
 def test_contact_relative_velocity_vanishes_full_hi():
@@ -68,10 +65,14 @@ def test_kernel_comparison_reproduces_thesis_5_348():
     assert v["kappa_B_full"] == pytest.approx(steady_compression(0.0, bhat=B1).kappa_B, rel=5e-4)
 
 
-def test_kappa_p_vanishes_linearly_as_bhat_to_1():
+def test_kappa_p_vanishes_like_delta_log_delta_as_bhat_to_1():
+    # κᴾ = −(3/b̂)W(2b̂)f(2) with W(2b̂) ≈ 3δ[ln(1/2δ) + 2.01] (δ = b̂ − 1; micro.hydro's
+    # near-contact W): the ratio for δ = 1e-8 vs 1e-6 is 0.01·(ln 5e7 + 2.01)/(ln 5e5 + 2.01)
+    # = 0.01305; a purely linear law would give 0.0100. Tolerance 3 % (f(2) changes slightly).
     k6 = steady_compression(-1.0, bhat=1 + 1e-6).kappa_P
     k8 = steady_compression(-1.0, bhat=1 + 1e-8).kappa_P
-    assert 0.5e-2 < k8 / k6 < 2e-2
+    expected = 0.01 * (np.log(5e7) + 2.01) / (np.log(5e5) + 2.01)
+    assert k8 / k6 == pytest.approx(expected, rel=0.03)
 
 
 def test_convergence_with_hi_large_pe():
