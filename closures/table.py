@@ -322,7 +322,7 @@ class ClosureTable:
         if len(xs) == 1:
             i = _interval(xs[0], tq[0])
             out = _hermite(xs[0], data, slopes, i, tq[0], np.zeros(i.size, dtype=int))
-            ok = self.valid[i] & self.valid[i + 1]
+            ok = self._usable_cells()[i]
         else:
             x0, x1 = xs
             j = _interval(x1, tq[1])
@@ -332,9 +332,25 @@ class ClosureTable:
             i = _interval(x0, tq[0])
             cols = np.arange(tq[0].size)
             out = _hermite(x0, rows, d_phi, i, tq[0], cols)
-            v = self.valid
-            ok = v[i, j] & v[i + 1, j] & v[i, j + 1] & v[i + 1, j + 1]
+            ok = self._usable_cells()[i, j]
         return (np.exp(out) if use_log else out), ok
+
+    def _usable_cells(self) -> NDArray:
+        """Cells whose whole PCHIP stencil is valid.
+
+        The interpolant on cell [i, i+1] uses the node slopes at i and i+1, which depend on
+        nodes i−1 … i+2 along every axis; a cell is usable only if all of those are valid, so
+        a masked node never leaks (through the fill value) into a neighbouring cell.
+        """
+        if "_usable" not in self.__dict__:
+            v = self.valid
+            usable = np.ones(tuple(max(n - 1, 1) for n in v.shape), dtype=bool)
+            for offsets in np.ndindex(*(4,) * v.ndim):
+                idx = tuple(np.clip(np.arange(c.size - 1) + o - 1, 0, c.size - 1)
+                            for c, o in zip(self.axes.values(), offsets))
+                usable &= v[np.ix_(*idx)]
+            self.__dict__["_usable"] = usable
+        return self.__dict__["_usable"]
 
     @staticmethod
     def _rows_at(x1: NDArray, data: NDArray, slopes: NDArray, j: NDArray, tq: NDArray

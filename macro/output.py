@@ -140,6 +140,11 @@ def write_all(result: RunResult, outdir: str | Path, partial: bool = False) -> d
     outdir.mkdir(parents=True, exist_ok=True)
     tag = ".partial" if partial else ""
     files = {"results": f"results{tag}.h5", "summary": f"summary{tag}.json"}
+    # a complete run must not sit beside an older partial one, nor the reverse
+    other = "" if partial else ".partial"
+    for stale in (f"results{other}.h5", f"summary{other}.json", f"profiles{other}.png",
+                  f"timeseries{other}.png"):
+        (outdir / stale).unlink(missing_ok=True)
     write_h5(result, outdir / files["results"])
     try:
         pngs = write_plots(result, outdir, suffix=tag)

@@ -53,6 +53,7 @@ The equation is rebuilt every sweep (DESIGN §5) and solved with an explicit tol
 
 from __future__ import annotations
 
+import json
 import math
 import os
 from dataclasses import dataclass, field
@@ -427,7 +428,9 @@ _EQ_CACHE: dict = {}
 def equilibrium_compaction(case, closures, n: int = 4000):
     """Cached :func:`_equilibrium_compaction` (same closures object and parameters)."""
     s = case.suspension
-    key = (id(closures), s["phi0"], s["particle_radius_m"], s["temperature_K"],
+    # keyed on what the closures are, not on the object's id (ids are reused once freed)
+    key = (json.dumps(closures.describe(), sort_keys=True, default=str), s["phi0"],
+           s["particle_radius_m"], s["temperature_K"],
            s["density_difference_kg_m3"], case.compaction["acceleration_m_s2"],
            case.geometry["height_m"], n)
     if key not in _EQ_CACHE:

@@ -80,11 +80,15 @@ def to_si(value: object, dimension: str, path: str) -> float:
             raise ValueError(f"{path}: cannot read {value!r}; expected a number in "
                              f"{SI_NAME[dimension]} or '<number> <unit>'") from None
         unit = parts[1].strip() if len(parts) > 1 else ""
-        if unit not in _UNITS:
+        if unit == "":
+            # a bare number that YAML read as a string (e.g. 5e-7 without a dot): SI already
+            dim, factor = dimension, 1.0
+        elif unit not in _UNITS:
             known = sorted(u for u, (d, _) in _UNITS.items() if d == dimension)
             raise ValueError(f"{path}: unknown unit {unit!r} in {value!r}; units for "
                              f"{dimension}: {known}")
-        dim, factor = _UNITS[unit]
+        else:
+            dim, factor = _UNITS[unit]
         if dim != dimension:
             raise ValueError(f"{path}: unit {unit!r} is a {dim}, but this key expects a "
                              f"{dimension} ({SI_NAME[dimension]})")

@@ -32,6 +32,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from closures.models import long_time_self_diffusivity_nohi
+from closures.scaled import diffusivity_scale_nohi
 from micro.analysis import mean_of_runs, planar_distribution, radial_distribution
 
 from . import io as bdio
@@ -50,16 +52,9 @@ def pe_from_table_row(minus6pe: float) -> float:
     return -float(minus6pe) / 6.0
 
 
-def brady_d_long(phi):
-    """Brady's (1994) long-time self-diffusivity without HI, D∞/D = 1/(1 + 2φ g₀(2; φ))."""
-    phi = np.asarray(phi, float)
-    return 1.0 / (1.0 + 2.0 * phi * carnahan_starling_g0(phi))
-
-
-def d_hat_nh_compression(phi):
-    """Temporal scaling D̂_NH(φ) of eq. 6.10 (1 for φ ≤ 0.3, D∞(φ)/D∞(0.3) above)."""
-    phi = np.asarray(phi, float)
-    return np.where(phi <= 0.3, 1.0, brady_d_long(phi) / brady_d_long(0.3))
+# Brady's (1994) D∞/D = 1/(1 + 2φg₀) and the eq.-6.10 scaling D̂_NH are the closures' own.
+brady_d_long = long_time_self_diffusivity_nohi
+d_hat_nh_compression = diffusivity_scale_nohi
 
 
 def scaled_kappa_p(kappa_p, phi, pe):

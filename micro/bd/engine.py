@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from closures.models import contact_value, osmotic_pressure
+
 from . import _kernels as K
 
 #: Largest volume fraction accepted anywhere (random close packing of monodisperse spheres).
@@ -40,16 +42,10 @@ def box_length(n: int, phi: float) -> float:
     return (n * (4.0 * math.pi / 3.0) / phi) ** (1.0 / 3.0)
 
 
-def carnahan_starling_g0(phi):
-    """Contact value g₀(2; φ) = (1 − φ/2)/(1 − φ)³ (Carnahan–Starling, thesis eq. 5.12)."""
-    phi = np.asarray(phi, dtype=float)
-    return (1.0 - 0.5 * phi) / (1.0 - phi) ** 3
-
-
-def carnahan_starling_pressure(phi):
-    """Equilibrium osmotic pressure Π₀/(nkT) = 1 + 4φ g₀(2; φ) (thesis eq. 5.11)."""
-    phi = np.asarray(phi, dtype=float)
-    return 1.0 + 4.0 * phi * carnahan_starling_g0(phi)
+# The equation of state is the closures' one (Carnahan–Starling, thesis eqs 5.11–5.12, with
+# the C¹ continuation above φ = 0.55), so BD scalings and closures agree at every φ.
+carnahan_starling_g0 = contact_value
+carnahan_starling_pressure = osmotic_pressure
 
 
 def pressure_from_moments(moments: np.ndarray, n: int, dt) -> np.ndarray:

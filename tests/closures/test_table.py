@@ -103,6 +103,15 @@ def test_invalid_nodes_are_refused(tmp_path):
     phi0, pe0 = masked.axes["phi"][5], masked.axes["pe"][10]
     with pytest.raises(ValueError, match="invalid"):
         masked.evaluate("kappa_P", phi=phi0 + 1e-6, pe=pe0)
+    # the next cell along φ has all four corners valid but its PCHIP slopes use the masked
+    # node: it must be refused too, not silently contaminated by the fill value
+    phi_next = 0.5 * (masked.axes["phi"][6] + masked.axes["phi"][7])
+    with pytest.raises(ValueError, match="invalid"):
+        masked.evaluate("kappa_P", phi=phi_next, pe=pe0)
+    # two cells away the interpolant is the unmasked table's
+    phi_far = 0.5 * (masked.axes["phi"][8] + masked.axes["phi"][9])
+    assert masked.evaluate("kappa_P", phi=phi_far, pe=pe0) == pytest.approx(
+        t.evaluate("kappa_P", phi=phi_far, pe=pe0), rel=1e-12)
     masked.write(tmp_path / "m.h5")
     assert not ClosureTable.read(tmp_path / "m.h5").valid[5, 10]
 
