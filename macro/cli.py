@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
               f"phi_max {case.phi_max}")
         return 0
 
-    from macro.output import human_summary, summary_dict, write_all
+    from macro.output import human_summary, write_all
     from macro.run import RunFailed, run_case
     from macro.solver import ClosureCoverageError
 
@@ -77,10 +77,15 @@ def main(argv: list[str] | None = None) -> int:
                   f"{out / 'results.partial.h5'}", file=sys.stderr)
         return 3 if exc.kind == "resolution" else 1
     except ClosureCoverageError as exc:
+        partial = getattr(exc, "partial", None)
+        summ = write_all(partial, out, partial=True) if partial is not None else {}
+        summ = {**summ, "ok": False, "error": str(exc), "error_kind": "coverage",
+                "partial_results": str(out / "results.partial.h5") if partial else None}
         if args.json:
-            print(json.dumps({"ok": False, "error": str(exc), "error_kind": "coverage"}))
+            print(json.dumps(summ, default=str))
         else:
-            print(f"closure coverage: {exc}", file=sys.stderr)
+            print(f"closure coverage: {exc}\npartial results (marked partial): "
+                  f"{summ['partial_results']}", file=sys.stderr)
         return 4
     summ = write_all(result, out)
     summ["ok"] = True
@@ -90,5 +95,4 @@ def main(argv: list[str] | None = None) -> int:
     else:
         print(human_summary(summ))
         print(f"outputs in {out}/: results.h5, summary.json, {summ['files'].get('plots', '')}")
-    _ = summary_dict
     return 0

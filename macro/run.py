@@ -14,6 +14,7 @@ import numpy as np
 
 from macro.case import Case, _build_closures
 from macro.solver import (
+    ClosureCoverageError,
     MaterialSolver,
     ModelResult,
     NumericalFailure,
@@ -347,6 +348,9 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
         failure = str(exc) if not isinstance(exc, KeyboardInterrupt) else "interrupted by user"
         if isinstance(exc, ResolutionRefusal):
             fail_kind = "resolution"
+    except ClosureCoverageError as exc:
+        # keep what was computed; the coverage error itself is re-raised below
+        failure, fail_kind, coverage_error = str(exc), "coverage", exc
     finally:
         bar.close()
 
@@ -368,7 +372,8 @@ def simulate(case: Case, closures, viscous: bool, record_visits: bool = False,
         visited=visited, complete=failure is None, failure=failure)
     res.metrics = scene_metrics(case, res, eq, phi_cake)
     if failure is not None:
-        err = RunFailed(f"{name}: {failure}", kind=fail_kind)
+        err = coverage_error if fail_kind == "coverage" else RunFailed(f"{name}: {failure}",
+                                                                      kind=fail_kind)
         err.partial_model = res
         raise err
     return res
@@ -551,11 +556,14 @@ def run_case(case: Case, closures=None, record_visits: bool = False,
     for name, viscous in plan:
         try:
             models[name] = simulate(case, closures, viscous, record_visits, progress, name)
-        except RunFailed as exc:
+        except (RunFailed, ClosureCoverageError) as exc:
             models[name] = exc.partial_model
             partial = RunResult(case, models, differences(models), describe,
                                 time.perf_counter() - t0, complete=False,
                                 provenance=_provenance())
+            if isinstance(exc, ClosureCoverageError):
+                exc.partial = partial  # the message names the missing region; keep the rest
+                raise
             raise RunFailed(str(exc), partial, exc.kind) from None
         if record_visits and models[name].visited is not None:
             visited[name] = models[name].visited
