@@ -83,4 +83,8 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         print(f"micro bd: error: {exc}", file=sys.stderr)
         return 2
+    except RuntimeError as exc:  # the engine stopped (unresolvable overlaps, pair-list overflow)
+        print(f"micro bd: the run stopped: {exc} (a --checkpoint file, if given, holds the last "
+              "checkpointed state; rerun the same command to resume)", file=sys.stderr)
+        return 1
     return 0
