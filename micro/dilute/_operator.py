@@ -48,12 +48,17 @@ class Grid:
         return (self.rho_f[1:] ** 3 - self.rho_f[:-1] ** 3) / 3.0
 
 
+def check_grid_knobs(n_points: int, r_max: float) -> None:
+    """The resolution knobs every dilute solver shares: n_points >= 8, 10 <= r_max <= 1e12."""
+    if not n_points >= 8:
+        raise ValueError(f"n_points={n_points!r} is outside the allowed range [8, inf)")
+    if not (np.isfinite(r_max) and 10.0 <= r_max <= 1e12):
+        raise ValueError(f"r_max={r_max!r} is outside the allowed range [10, 1e12]")
+
+
 def make_grid(n_points: int, r_max: float, eps: float) -> Grid:
     """Nodes uniform in u = ln(ρ − 2 + ε) on [2, r_max]; faces at mid-points in u."""
-    if n_points < 8:
-        raise ValueError(f"n_points must be >= 8 (got {n_points})")
-    if not (r_max > 2.0 and np.isfinite(r_max)):
-        raise ValueError(f"r_max must be finite and > 2 (got {r_max!r})")
+    check_grid_knobs(n_points, r_max)
     if not (0 < eps < 1e3):
         raise ValueError(f"eps must be in (0, 1e3) (got {eps!r})")
     u = np.linspace(np.log(eps), np.log(r_max - 2.0 + eps), n_points)

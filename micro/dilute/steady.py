@@ -30,6 +30,7 @@ import numpy as np
 from micro.dilute._operator import (
     Grid,
     assemble,
+    check_grid_knobs,
     far_gamma_steady,
     hydro_on_grid,
     make_grid,
@@ -189,8 +190,9 @@ def steady_compression(pe: float, bhat: float | None = None, hydrodynamics: str 
     t0 = time.perf_counter()
     pe = _check_pe(pe)
     hyd = pair_hydro(hydrodynamics, bhat)
-    if not (np.isfinite(r_max) and 10.0 <= r_max <= 1e12):
-        raise ValueError(f"r_max must be in [10, 1e12] (got {r_max!r})")
+    check_grid_knobs(8 if n_points is None else n_points, r_max)
+    if not points_per_decade > 0:
+        raise ValueError(f"points_per_decade={points_per_decade!r} must be > 0")
     eps = default_eps(pe, hyd) if eps is None else float(eps)
     n = _default_points(eps, r_max, points_per_decade) if n_points is None else int(n_points)
     g1 = make_grid(n, r_max, eps)
@@ -261,6 +263,10 @@ def linear_response(bhat: float | None = None, hydrodynamics: str = "full",
     """
     from scipy.integrate import cumulative_simpson
 
+    check_grid_knobs(n_points, r_max)
+    if n_points < 64:
+        raise ValueError(f"n_points={n_points} is outside the allowed range [64, inf) for the "
+                         "quadrature")
     hyd = pair_hydro(hydrodynamics, bhat)
     eps = default_eps(0.0, hyd) if eps is None else float(eps)
     u = np.linspace(np.log(eps), np.log(r_max - 2.0 + eps), n_points)

@@ -128,3 +128,18 @@ def test_invalid_input(bad):
         kw["hydrodynamics"] = "full"
     with pytest.raises(ValueError):
         steady_compression(**kw)
+
+
+@pytest.mark.parametrize("call, kwargs, needle", [
+    ("oscillatory_response", {"alpha": 1.0, "r_max": 3.0}, "r_max=3.0"),
+    ("oscillatory_response", {"alpha": 1.0, "r_max": float("inf")}, "r_max=inf"),
+    ("linear_response", {"r_max": 1.0}, "r_max=1.0"),
+    ("linear_response", {"n_points": 3}, "n_points=3"),
+    ("steady_compression", {"pe": -1.0, "points_per_decade": -1}, "points_per_decade=-1"),
+    ("steady_compression", {"pe": -1.0, "n_points": 4}, "n_points=4"),
+])
+def test_resolution_knobs_out_of_range_are_refused(call, kwargs, needle):
+    import micro.dilute as dilute
+
+    with pytest.raises(ValueError, match=needle):
+        getattr(dilute, call)(hydrodynamics="none", **kwargs)
