@@ -21,7 +21,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from micro.dilute._operator import assemble, hydro_on_grid, make_grid, refine, solve_tridiagonal
+from micro.dilute._operator import (
+    assemble,
+    check_grid_knobs,
+    hydro_on_grid,
+    make_grid,
+    refine,
+    solve_tridiagonal,
+)
 from micro.dilute._pairhydro import PairHydro, pair_hydro
 from micro.dilute.steady import default_eps
 
@@ -117,6 +124,7 @@ def oscillatory_response(alpha: float, bhat: float | None = None, hydrodynamics:
     alpha = float(alpha)
     if not (np.isfinite(alpha) and 0.0 <= alpha <= ALPHA_MAX):
         raise ValueError(f"alpha must satisfy 0 <= alpha <= {ALPHA_MAX:g} (got {alpha!r})")
+    check_grid_knobs(8 if n_points is None else n_points, r_max)
     hyd = pair_hydro(hydrodynamics, bhat)
     eps = default_eps(0.0, hyd, alpha=alpha) if eps is None else float(eps)
     if n_points is None:
