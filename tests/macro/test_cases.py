@@ -102,25 +102,40 @@ def test_record_visits_and_constant_rate_mass():
         assert m.metrics["final_pressure_Pa"] > 0
 
 
-@pytest.mark.parametrize("phi0, speed", [(0.01, 1e-6), (0.62, 1e-7), (0.3, 1e-8),
-                                         (0.3, 1e-4)])
-def test_extremes_converge_or_refuse(phi0, speed):
-    """φ0 from 0.01 to φ_max − 0.02 and piston speeds over four decades: either a complete run
-    with solids conserved, or a refusal that states the resolution needed."""
+@pytest.mark.parametrize("phi0, speed, outcome", [(0.01, 1e-6, "refused"),
+                                                  (0.62, 1e-7, "complete"),
+                                                  (0.3, 1e-8, "complete"),
+                                                  (0.3, 1e-4, "refused")])
+def test_extremes_converge_or_refuse(phi0, speed, outcome):
+    """φ0 from 0.01 to φ_max − 0.02 and piston speeds over four decades on a 40-cell mesh:
+    the outcome is pinned (a complete run, or a refusal stating the resolution needed), and a
+    complete run must carry at least the osmotic pressure of the mean final concentration
+    (the filter-side φ is above the mean and the viscous stress adds in compression)."""
+    import math
+
+    from closures.models import osmotic_pressure
+
     ratio = 0.98 if phi0 > 0.5 else 0.9
     d = make_case("squeeze_filtration", phi0=phi0, cells=40, H=20e-6,
                   piston={"speed_m_s": speed}, end={"compression_ratio": ratio},
                   model={"baseline": False})
-    try:
-        r = run_case(load_case(d), progress=False)
-    except RunFailed as exc:
+    if outcome == "refused":
+        with pytest.raises(RunFailed) as info:
+            run_case(load_case(d), progress=False)
+        exc = info.value
         assert exc.kind == "resolution", str(exc)
         assert "numerics.cells >=" in str(exc)
         assert exc.partial is not None and not exc.partial.complete
         return
+    r = run_case(load_case(d), progress=False)
     m = r.models["bulk_viscosity"]
     assert m.mass_balance_error < 1e-10
     assert m.max_phi < 0.64
+    phi_mean = phi0 / ratio
+    a, T = d["suspension"]["particle_radius_m"], d["suspension"]["temperature_K"]
+    nkT = 3 * phi_mean / (4 * math.pi * a**3) * 1.380649e-23 * T
+    assert m.metrics["final_phi_at_filter"] >= phi_mean
+    assert m.metrics["final_load_Pa"] >= nkT * float(osmotic_pressure(phi_mean))
 
 
 @pytest.mark.parametrize("H", [2.5e-3, 5e-7])
