@@ -297,14 +297,15 @@ class _Checker:
             self.err(path, f"expected a list of numbers or a mapping {{from, to, num, spacing}},"
                            f" got {type(obj).__name__} {obj!r}")
             return None
-        values = sorted(values)
-        if len(set(values)) != len(values):
-            self.err(path, f"duplicate values in {values}")
-            return None
+        # range check before sorting, so an error names the index the user wrote
         ok = True
         for i, v in enumerate(values):
             if self.number(v, f"{path}[{i}]", **bounds) is None:
                 ok = False
+        values = sorted(values)
+        if len(set(values)) != len(values):
+            self.err(path, f"duplicate values in {values}")
+            return None
         return values if ok else None
 
 
