@@ -26,9 +26,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import solve_banded
-from scipy.special import erfcx
 
 from micro.dilute._pairhydro import PairHydro
+from micro.dilute.analytic import _scaled_moment
 
 
 @dataclass(frozen=True)
@@ -131,15 +131,7 @@ def far_gamma_steady(pe: float, r: float) -> float:
     beta = -0.5 * pe
     if beta <= 0.0:
         return -1.0 / r
-    x = np.sqrt(beta) * r
-    if x > 30.0:
-        # asymptotic Ĩ = e^{βR²} I = (1/(2βR³)) Σ (-1)^k (2k+1)!!/(2βR²)^k  (avoids cancellation)
-        z = 1.0 / (2.0 * beta * r * r)
-        series = 1.0 - 3 * z + 15 * z**2 - 105 * z**3 + 945 * z**4
-        itil = z / r * series
-    else:
-        itil = 1.0 / r - np.sqrt(np.pi * beta) * erfcx(x)
-    return -1.0 / (r * r * itil)
+    return -1.0 / (r * r * float(_scaled_moment(2, np.array([float(r)]), beta)[0]))
 
 
 def assemble(grid: Grid, h: HydroOnGrid, pe: float, gamma_far: complex | None,

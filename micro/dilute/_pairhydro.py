@@ -72,8 +72,9 @@ def _full_hydro(s: np.ndarray) -> dict[str, np.ndarray]:
         raise RuntimeError(
             "hydrodynamics='full' needs micro.hydro.two_sphere_functions, which is not "
             "importable; use hydrodynamics='none'") from exc
+    names = ("G", "X11P", "X12P", "T11Q", "T12Q", "W", "W_minus_1", "W_thesis", "XPxa_self")
     try:
-        fn = two_sphere_functions(s)
+        fn = two_sphere_functions(s, names=names)
     except FileNotFoundError as exc:  # pragma: no cover - table not generated yet
         raise RuntimeError(f"micro.hydro table missing: {exc}") from exc
     G = np.asarray(fn.G, dtype=float)
@@ -82,19 +83,12 @@ def _full_hydro(s: np.ndarray) -> dict[str, np.ndarray]:
     with np.errstate(invalid="ignore"):
         bracket = tq - G * dxp * dxp / 3.0
     Pi = -(8.0 * np.pi / 3.0) * bracket
-    W = np.asarray(fn.W, dtype=float)
-    wdiv = np.asarray(fn.W_thesis, dtype=float).copy()
-    # far field: W − 1 and W_thesis = 3(W − 1) + s W′ lose all digits to rounding of W ≈ 1
-    # (W − 1 = O(s⁻³) is what the flux ρ²v′ = ρ³(W − 1) needs).  For s ≥ 100 use the exact
-    # leading terms W − 1 = −2s⁻³ − 10s⁻⁶ (+O(s⁻⁷), rel. error 2e-9 at s = 100; coefficients
-    # from G and X^P far-field series, checked against micro.hydro at 20 ≤ s ≤ 200) and
-    # W_thesis = 30 s⁻⁶ (+O(s⁻⁷)).
-    wm1 = W - 1.0
-    far = s >= 100.0
-    sf = s[far]
-    wm1[far] = -2.0 / sf**3 - 10.0 / sf**6
-    wdiv[far] = 30.0 / sf**6
-    return {"G": G, "W": W, "Wm1": wm1, "Pi": Pi, "W_thesis": wdiv,
+    # W − 1 and W_thesis = 3(W − 1) + s W′ come from micro.hydro directly: it evaluates them
+    # without the cancellation of W ≈ 1 (far-field series above s = 20), which is what the
+    # flux ρ²v′ = ρ³(W − 1) needs
+    return {"G": G, "W": np.asarray(fn.W, dtype=float),
+            "Wm1": np.asarray(fn.W_minus_1, dtype=float), "Pi": Pi,
+            "W_thesis": np.asarray(fn.W_thesis, dtype=float),
             "XPxa_self": np.asarray(fn.XPxa_self, dtype=float)}
 
 
