@@ -1,28 +1,14 @@
 """Short equilibrium/compression runs: pressure vs Table 5.1, determinism, resume, CLI."""
 
-import csv
 import json
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from bd_helpers import thesis_table
 
 from micro.bd import bond_order, compression_run, equilibrium_run, fcc_lattice
 from micro.bd.cli import main as cli_main
-
-# the thesis tables live in the shared folder beside the repository (DESIGN.md)
-THESIS = Path(__file__).resolve().parents[3] / "shared" / "reference" / "thesis"
-
-
-def _table(name):
-    p = THESIS / name
-    if not p.exists():
-        pytest.skip(f"thesis table {name} not available")
-    with open(p) as f:
-        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    head = rows[0]
-    return [dict(zip(head, map(float, r))) for r in rows[1:]]
 
 
 def test_pressure_low_phi_vs_table_5_1():
@@ -31,7 +17,7 @@ def test_pressure_low_phi_vs_table_5_1():
     Tolerance: 4 combined standard errors (block error of this run, 8 blocks, ⊕ the table
     error); the block error estimate itself has ≈ 25 % scatter, hence 4σ rather than 3σ.
     """
-    row = next(r for r in _table("table5_1_bd_osmotic_pressure.csv") if r["phi"] == 0.1)
+    row = next(r for r in thesis_table("table5_1_bd_osmotic_pressure.csv") if r["phi"] == 0.1)
     r = equilibrium_run(0.1, 400, 2e-4, 12000, seed=7, progress=False)
     err = math.hypot(r.pressure_err, row["err"])
     assert abs(r.pressure - row["Pi0_over_nkT"]) < 4 * err, (r.pressure, r.pressure_err)
@@ -87,9 +73,9 @@ def test_compression_high_pe_vs_table_6_1():
     Tolerance 4 × (our standard error over realisations ⊕ the thesis's Table 6.2 error/√200,
     its 200 runs); κᴾ must be positive in compression (eq. 6.7 signed).
     """
-    pi = next(r for r in _table("table6_1_bd_compression_Pi.csv")
+    pi = next(r for r in thesis_table("table6_1_bd_compression_Pi.csv")
               if r["minus6Pe"] == 1000 and r["phi"] == 0.1)["Pi_over_nkT"]
-    er = next(r for r in _table("table6_2_bd_compression_Pi_err.csv")
+    er = next(r for r in thesis_table("table6_2_bd_compression_Pi_err.csv")
               if r["minus6Pe"] == 1000 and r["phi"] == 0.1)["Pi_over_nkT_err"]
     res = compression_run(-1000 / 6, 300, 3, [0.1], seed=2, progress=False)
     t = res.targets[0]

@@ -4,12 +4,11 @@ Run lengths are stated in each test; tolerances are combined standard errors (ou
 blocks/realisations, the thesis's from its tables) times a stated factor.
 """
 
-import csv
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from bd_helpers import thesis_table
 
 from micro.analysis import pressure_curve_nohi
 from micro.bd import (
@@ -21,21 +20,8 @@ from micro.bd import (
 )
 
 pytestmark = pytest.mark.slow
-# the thesis tables live in the shared folder beside the repository (DESIGN.md)
-THESIS = Path(__file__).resolve().parents[3] / "shared" / "reference" / "thesis"
-
-
-def _table(name):
-    p = THESIS / name
-    if not p.exists():
-        pytest.skip(f"thesis table {name} not available")
-    with open(p) as f:
-        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    return [dict(zip(rows[0], map(float, r))) for r in rows[1:]]
-
-
 def _row(name, **kw):
-    return next(r for r in _table(name) if all(abs(r[k] - v) < 1e-9 for k, v in kw.items()))
+    return next(r for r in thesis_table(name) if all(abs(r[k] - v) < 1e-9 for k, v in kw.items()))
 
 
 @pytest.mark.parametrize("phi", [0.1, 0.3, 0.45])
