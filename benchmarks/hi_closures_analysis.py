@@ -200,11 +200,45 @@ def pool_highfreq(records: list[dict]) -> dict:
                    {"file": d["_file"], "crystallised_fraction": crystallised_fraction(d),
                     "kappa_H_pair": d["kappa_H_pair"], "K_raw": d["K_raw"]}
                    for d in excluded.get(key, [])]}
-        for q in ("K_raw", "kappa_H_pair", "eta_prime_inf", "D0s"):
+        for q in POOLED_QUANTITIES:
             m, e, chi2 = pool([d[q] for d in ds], [d[q + "_err"] or 0.0 for d in ds], w)
             row[q], row[q + "_err"], row[q + "_chi2_dof"] = m, e, chi2
         out[key] = row
+    inflate_single_runs(out)
     return out
+
+
+#: the quantities pooled per (engine, φ, N, regularisation)
+POOLED_QUANTITIES = ("K_raw", "kappa_H_pair", "eta_prime_inf", "D0s")
+
+
+def inflate_single_runs(pooled: dict) -> None:
+    """Give a one-run group the run-to-run scatter measured at the same φ.
+
+    The configurations of one BD run are correlated (0.5 a²/2D apart, while the long
+    wavelengths that set K relax over L²/2D ≈ 10²–10³), so a file's error understates
+    how far another seed lands: at φ ≤ 0.15 the K_raw χ²/dof of the runs about their mean
+    is 2–66.  A group with ≥ 2 runs is Birge-scaled by its own scatter (:func:`pool`);
+    a group with one run cannot measure it, and is scaled by the pooled
+    (Σ χ²·dof / Σ dof)^{1/2} of the multi-run groups at the same φ and regularisation, any
+    engine and N (the same BD generator; SD and ASD on one configuration set agree to
+    3·10⁻⁵ in K, docs/sd.md §8).  The factor used is kept as ``<q>_single_run_birge``."""
+    scatter = defaultdict(lambda: [0.0, 0])
+    for (_eng, phi, _n, mg, dt), g in pooled.items():
+        if g["runs"] >= 2:
+            for q in POOLED_QUANTITIES:
+                if g[q + "_chi2_dof"] is not None:
+                    acc = scatter[(phi, mg, dt, q)]
+                    acc[0] += g[q + "_chi2_dof"] * (g["runs"] - 1)
+                    acc[1] += g["runs"] - 1
+    for (_eng, phi, _n, mg, dt), g in pooled.items():
+        if g["runs"] != 1:
+            continue
+        for q in POOLED_QUANTITIES:
+            tot, dof = scatter.get((phi, mg, dt, q), (0.0, 0))
+            factor = max(1.0, math.sqrt(tot / dof)) if dof else 1.0
+            g[q + "_err"] *= factor
+            g[q + "_single_run_birge"] = factor
 
 
 def corrected_k(phi: float, n: int, g: dict) -> tuple[float, float, float]:

@@ -105,13 +105,22 @@ def test_finite_size_fit_by_hand(summary):
         e = np.array([d["K_raw_err"] for d in ds])
         m = float((w * v).sum() / w.sum())
         s = float(np.sqrt(((w * e) ** 2).sum()) / w.sum())
+        chi2 = None
         if len(ds) > 1:
-            s *= max(1.0, math.sqrt(float((((v - m) / e) ** 2).sum()) / (len(ds) - 1)))
+            chi2 = float((((v - m) / e) ** 2).sum()) / (len(ds) - 1)
+            s *= max(1.0, math.sqrt(chi2))
         eta = float((w * np.array([d["eta_prime_inf"] for d in ds])).sum() / w.sum())
-        return m, s, eta
+        return m, s, eta, chi2
     pts = {27: pooled(["sd_highfreq_phi0.2_N27_s2701", "sd_highfreq_phi0.2_N27_s2702"]),
            64: pooled(["sd_highfreq_phi0.2_N64_s6401", "sd_highfreq_phi0.2_N64_s6402"]),
            125: pooled(["sd_highfreq_phi0.2_N125_s12501"])}
+    # the one-run N = 125 takes the run-to-run scatter of the two-run groups at this φ:
+    # factor (Σ χ²·dof / Σ dof)^{1/2}, each two-run group one dof
+    birge = max(1.0, math.sqrt((pts[27][3] + pts[64][3]) / 2))
+    pts[125] = (pts[125][0], pts[125][1] * birge, pts[125][2], None)
+    row125 = next(r for r in summary["comparisons"]["pooled_highfreq"]
+                  if r["phi"] == 0.2 and r["N"] == 125)
+    assert row125["K_raw_single_run_birge"] == pytest.approx(birge, rel=1e-12)
     x = np.array([n ** (-1 / 3) for n in pts])
     y = np.array([p[0] for p in pts.values()])
     s = np.array([p[1] for p in pts.values()])
@@ -267,12 +276,14 @@ def test_sd_cubic_array_is_published_sd(committed):
 
 
 def test_kappa_h_vs_table_5_11(committed):
-    """κᴴ_pair vs Table 5.11 (2σ, errors combined): with the default Δτ = 2·10⁻⁵ sampling at
-    φ ≤ 0.1 and 0.45–0.5; at φ = 0.2–0.4 the Δτ = 2·10⁻⁴ sampling (more pairs at contact,
-    like the thesis's configurations) within 2σ, the default 2–3.5σ below."""
+    """κᴴ_pair vs Table 5.11 (2σ, errors combined): the 1/N-extrapolated value of the default
+    Δτ = 2·10⁻⁵ sampling at φ ≤ 0.1 and 0.45–0.5 (the extrapolation, not the largest N: at
+    φ = 0.1, 0.3 and 0.5 the largest N, 343, is one seed, and at φ = 0.5 that seed alone is
+    −2.4σ); at φ = 0.2–0.4 the Δτ = 2·10⁻⁴ sampling (more pairs at contact, like the thesis's
+    configurations) within 2σ, the default 2–3.5σ below."""
     t = {r["phi"]: r for r in committed["comparisons"]["kappa_h_vs_table5_11"]}
     for phi in (0.05, 0.1, 0.45, 0.5):
-        assert abs(t[phi]["sigma_largest_N"]) < 2.0, t[phi]
+        assert abs(t[phi]["sigma_extrapolated"]) < 2.0, t[phi]
     tab = {r["phi"]: r["table5_11"] for r in t.values() if "table5_11" in r}
     for r in committed["comparisons"]["kappa_h_regularisation"]:
         if "dt=0.0002" in r["variant"] and r["phi"] in (0.2, 0.3, 0.4):
