@@ -293,7 +293,7 @@ def _equilibrium(args) -> dict:
                             params=_asdb_params(args, SC.box_of(args.phi, args.n)),
                             blocks=args.blocks, max_lag_tau=args.max_lag_tau,
                             highfreq_every=args.highfreq_every, progress=_progress(args))
-    d = r.to_dict()
+    d = r.to_dict(arrays=args.correlation)
     lines = [f"ASDB-nf equilibrium phi={r.phi:g} N={r.n} dt={r.dt:g} steps={r.steps} "
              f"(tau={r.production_tau:g}, Brownian forces {r.params['factor']})",
              f"  Pi/nkT = {SC.fmt(r.pressure, r.pressure_err)} "

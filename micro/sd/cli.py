@@ -155,7 +155,7 @@ def _equilibrium(args) -> dict:
                            max_lag_tau=args.max_lag_tau, highfreq_every=args.highfreq_every,
                            initial=_initial(args, args.n), checkpoint=args.checkpoint,
                            progress=False if args.no_progress else None)
-    d = r.to_dict()
+    d = r.to_dict(arrays=args.correlation)
     lines = [f"SD equilibrium phi={r.phi:g} N={r.n} dt={r.dt:g} steps={r.steps} "
              f"(tau={r.production_tau:g})",
              f"  Pi/nkT = {r.pressure:.4f} +- {r.pressure_err:.4f} "

@@ -179,6 +179,11 @@ def equilibrium_options() -> list:
                help="longest lag of the pressure autocorrelation (units a²/(2D); default 1)"),
         option("--highfreq-every", type=int, default=0,
                help="also sample κ′∞, κᴴ, η′∞, D₀ˢ every this many steps (0: never)"),
+        option("--correlation", action="store_true",
+               help="also put the scaled pressure autocorrelation in the result: lag_tau, "
+                    "cbar_pressure and its block error cbar_pressure_err (for pooling runs "
+                    "and refitting the Green–Kubo tail, benchmarks/hi_greenkubo_analysis.py)"),
+        out_option(),
     ]
 
 

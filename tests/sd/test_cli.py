@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 from sd_helpers import random_configuration
 
 from micro.sd.solve import solve
@@ -65,6 +66,37 @@ def test_solve_bad_input_exits_2(tmp_path, capsys):
     (tmp_path / "p.txt").write_text("0 0 0\n1 2\n")
     p = _run(["solve", "--positions", "p.txt", "--json"], tmp_path, capsys)
     assert p.returncode == 2 and "positions" in p.stderr
+
+
+def test_equilibrium_correlation_and_out(tmp_path, capsys):
+    """``--correlation`` adds the scaled pressure autocorrelation C̄ᴾ (lag grid from 0 at the
+    step, mean and block error); from it alone the Green–Kubo integral of the result is
+    recomputed (the template tail at the fixed time scale 1, eq. 5.14; the error needs the
+    blocks, the value only the mean and the fit weights), so the curve is the one κᴮ came
+    from.  ``--out`` writes the same object."""
+    from micro.analysis.greenkubo import green_kubo_tail
+    from micro.bd.engine import carnahan_starling_g0
+
+    pos, L = random_configuration(8, 0.1, 3)
+    np.savetxt(tmp_path / "c.txt", pos)
+    p = _run(["equilibrium", "--phi", "0.1", "--n", "8", "--steps", "400", "--dt", "1e-3",
+              "--blocks", "4", "--positions", "c.txt", "--box", repr(L), "--no-lubrication",
+              "--max-lag-tau", "0.05", "--correlation", "--out", "eq.json", "--json"],
+             tmp_path, capsys)
+    assert p.returncode == 0, p.stderr
+    d = json.loads(p.stdout)
+    assert json.loads((tmp_path / "eq.json").read_text()) == d
+    lag, c, e = (np.array(d[k]) for k in ("lag_tau", "cbar_pressure", "cbar_pressure_err"))
+    assert lag.shape == c.shape == e.shape == (51,)
+    assert lag[0] == 0 and np.allclose(np.diff(lag), 1e-3, rtol=1e-12)
+    g = green_kubo_tail(lag, c, e, "pressure", tuple(d["gk_pressure"]["window"]),
+                        fix_timescale=1.0)
+    pref = 2.25 * 0.1**2 * float(carnahan_starling_g0(0.1))
+    assert pref * g.integral == pytest.approx(d["kappa_B"], rel=1e-9)
+    p = _run(["equilibrium", "--phi", "0.1", "--n", "8", "--steps", "200", "--blocks", "4",
+              "--positions", "c.txt", "--box", repr(L), "--no-lubrication", "--max-lag-tau",
+              "0.05", "--json"], tmp_path, capsys)
+    assert "lag_tau" not in json.loads(p.stdout)  # only on request
 
 
 def test_highfreq_equilibrium_compress_scaled_down(tmp_path, capsys):
