@@ -32,6 +32,7 @@ at τ → 0 needs no special treatment.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -103,6 +104,8 @@ def _tail_integral(curve: str, x: float) -> float:
     """∫_x^∞ of the analytic curve (per unit amplitude and time scale)."""
     if curve == "pressure":
         return float(_local_pressure_tail_integral(x))
+    if curve == "pressure_hi":
+        return _hi_tail_integral(float(x))
     f = shear_curve_nohi
     val, _ = quad(lambda u: float(f(u)), x, max(x, 1.0) * 50, limit=400)
     # beyond 50·max(x,1) the τ^{-7/2} tail: ∫ c u^{-7/2} = (2/5) c u^{-5/2}
@@ -111,9 +114,78 @@ def _tail_integral(curve: str, x: float) -> float:
     return val + 0.4 * c * u1**-2.5
 
 
-CURVES = {"pressure": pressure_curve_nohi, "shear": shear_curve_nohi}
-#: ∫₀^∞ of the analytic curves
-CURVE_INTEGRALS = {"pressure": 16.0 / 3.0, "shear": 16.0 / 15.0}
+# ----------------------------------------------------------------------------- dilute HI curve
+
+#: b̂ = b/a of the dilute HI template: the hard-sphere limit (the curve moves by < 2·10⁻³
+#: between b̂ − 1 = 10⁻³ and 10⁻⁵ at τ ≥ 0.1, measured)
+HI_TEMPLATE_BHAT = 1.0 + 1e-5
+#: lags of the tabulated HI template (log-spaced; τ = t·2D/a²)
+HI_TEMPLATE_TAU = np.geomspace(1e-2, 1e4, 49)
+
+
+@functools.lru_cache(maxsize=1)
+def _hi_table() -> tuple[np.ndarray, np.ndarray]:
+    """(ln τ, ln C̄ᴾ_HI) on :data:`HI_TEMPLATE_TAU` (≈ 5 s: one numerical Laplace inversion a
+    point)."""
+    from micro.dilute.temporal import scaled_pressure_autocorrelation
+
+    c = np.array([scaled_pressure_autocorrelation(float(t), bhat=HI_TEMPLATE_BHAT)
+                  for t in HI_TEMPLATE_TAU])
+    return np.log(HI_TEMPLATE_TAU), np.log(c)
+
+
+def pressure_curve_hi(tau):
+    """Scaled dilute pressure autocorrelation with full hydrodynamic interactions, C̄ᴾ_HI(τ).
+
+    The pair-level curve of §3.5 (:func:`micro.dilute.temporal.scaled_pressure_autocorrelation`,
+    b̂ → 1), tabulated on :data:`HI_TEMPLATE_TAU` and interpolated linearly in (ln τ, ln C̄);
+    beyond τ = 10⁴ the τ^{-3/2} tail through the last point (every transform with a √s
+    term at small s decays so; the table's local exponent is −1.52 at τ = 5·10³–10⁴); below
+    τ = 10⁻² held at its first value (C̄_HI stays finite as τ → 0, §3.5; only the fit
+    windows, τ ≥ 0.05, use the curve).  Same normalisation and units as
+    :func:`pressure_curve_nohi` (τ = t·2D/a²), its integral (4/9)κ(s → 0)/ηφ² = 4.4095
+    against the no-HI 16/3.  The template for the tail of ASDB-nf / SD pressure
+    autocorrelations (the thesis fits the dilute curves with a rescaled time, §5.4)."""
+    lt, lc = _hi_table()
+    t = np.asarray(tau, float)
+    x = np.log(np.maximum(t, HI_TEMPLATE_TAU[0]))
+    out = np.exp(np.interp(x, lt, lc))
+    far = t > HI_TEMPLATE_TAU[-1]
+    if np.any(far):
+        out = np.where(far, math.exp(lc[-1]) * (np.maximum(t, 1.0) / HI_TEMPLATE_TAU[-1])
+                       ** -1.5, out)
+    return out
+
+
+def _hi_tail_integral(x: float) -> float:
+    """∫_x^∞ C̄ᴾ_HI: the log–log interpolant integrated exactly piece by piece (a power law on
+    each interval) to τ = 10⁴, plus 2C̄(τ_end)τ_end for the τ^{-3/2} tail beyond."""
+    lt, lc = _hi_table()
+    t_end = float(HI_TEMPLATE_TAU[-1])
+    tail = 2.0 * math.exp(lc[-1]) * t_end
+    if x >= t_end:
+        return 2.0 * math.exp(lc[-1]) * t_end**1.5 / math.sqrt(x)
+    lx = math.log(max(x, HI_TEMPLATE_TAU[0]))
+    total = 0.0
+    if x < HI_TEMPLATE_TAU[0]:  # the held first value below the table
+        total += math.exp(lc[0]) * (HI_TEMPLATE_TAU[0] - x)
+    k = int(np.searchsorted(lt, lx, side="right")) - 1
+    knots_t = np.concatenate([[lx], lt[k + 1:]])
+    knots_c = np.interp(knots_t, lt, lc)
+    for (a, b), (ca, cb) in zip(zip(knots_t[:-1], knots_t[1:]), zip(knots_c[:-1], knots_c[1:])):
+        p = (cb - ca) / (b - a) if b > a else 0.0  # C ∝ τ^p on [e^a, e^b]
+        q = p + 1.0
+        if abs(q) < 1e-12:
+            total += math.exp(ca - p * a) * (b - a)
+        else:
+            total += math.exp(ca - p * a) * (math.exp(q * b) - math.exp(q * a)) / q
+    return total + tail
+
+
+CURVES = {"pressure": pressure_curve_nohi, "shear": shear_curve_nohi,
+          "pressure_hi": pressure_curve_hi}
+#: ∫₀^∞ of the analytic curves (the HI one: (4/9)κ(s → 0)/ηφ², micro.dilute.temporal)
+CURVE_INTEGRALS = {"pressure": 16.0 / 3.0, "shear": 16.0 / 15.0, "pressure_hi": 4.4095}
 
 
 # ----------------------------------------------------------------------------- Green–Kubo

@@ -70,8 +70,36 @@ def test_local_curves_match_dilute_module_and_integrals():
     assert r == pytest.approx(2 ** -3.5, rel=0.01)
 
 
+def test_hi_template_against_the_dilute_inversion_and_its_integral():
+    """The tabulated dilute HI curve (greenkubo.pressure_curve_hi) against the direct numerical
+    inversion of micro.dilute.temporal at lags between its knots (2·10⁻³: log–log
+    interpolation of 8 points a decade); its integral ∫₀^∞ from the piecewise power laws
+    against (4/9)κ(s → 0)/ηφ² of the Laplace-domain solver (0.3 %: the held value below
+    τ = 10⁻² and the interpolation); the far tail τ^{-3/2} (local exponent of the direct
+    inversion at 5·10³–10⁴ within 0.05); and below the no-HI curve at long times."""
+    from micro.dilute.temporal import laplace_bulk_viscosity, scaled_pressure_autocorrelation
+
+    b = gk.HI_TEMPLATE_BHAT
+    for t in (0.07, 0.45, 3.3, 41.0):
+        assert gk.pressure_curve_hi(t) == pytest.approx(
+            scaled_pressure_autocorrelation(t, bhat=b), rel=2e-3)
+    total = (4.0 / 9.0) * laplace_bulk_viscosity(1e-12, bhat=b).real
+    assert gk._tail_integral("pressure_hi", 0.0) == pytest.approx(total, rel=3e-3)
+    assert gk.CURVE_INTEGRALS["pressure_hi"] == pytest.approx(total, rel=1e-4)
+    p = math.log(scaled_pressure_autocorrelation(1e4, bhat=b)
+                 / scaled_pressure_autocorrelation(5e3, bhat=b)) / math.log(2.0)
+    assert p == pytest.approx(-1.5, abs=0.05)
+    # the τ^{-3/2} extension is continuous and its integral matches the closed form
+    assert gk.pressure_curve_hi(1e4 * (1 + 1e-9)) == pytest.approx(gk.pressure_curve_hi(1e4),
+                                                                   rel=1e-6)
+    x = 3e4
+    assert gk._tail_integral("pressure_hi", x) == pytest.approx(
+        2 * gk.pressure_curve_hi(x) * x, rel=1e-9)
+    assert gk.pressure_curve_hi(100.0) < 0.8 * pressure_curve_nohi(100.0)
+
+
 @pytest.mark.parametrize("curve,a,s", [("pressure", 1.0, 1.0), ("pressure", 0.8, 0.6),
-                                       ("shear", 1.2, 1.5)])
+                                       ("shear", 1.2, 1.5), ("pressure_hi", 1.3, 1.7)])
 def test_green_kubo_recovers_synthetic_integral(curve, a, s):
     """Data A f(τ/s) + noise (σ = 0.02 per lag, 16 'blocks'): the integral A s ∫f within 4σ."""
     rng = np.random.default_rng(4)
