@@ -1,0 +1,275 @@
+"""Analysis of the ``hi_greenkubo`` production campaign (issue 21 items 4–5): the Green–Kubo
+κᴮ with hydrodynamic interactions (ASDB-nf with the scalable Brownian step) against thesis
+Table 5.7, and Π₀ against Table 5.2.
+
+    python benchmarks/hi_greenkubo_analysis.py                  # the repo's campaign results
+    python benchmarks/hi_greenkubo_analysis.py --results DIR --out-json S.json --out-md S.md
+
+Inputs: the JSON files of ``benchmarks/campaigns/hi_greenkubo.yaml``
+(``micro asd equilibrium … --correlation --out {engine}_gk_phi…_N…_s….json``), each one
+independent run (seed) with its scaled pressure autocorrelation C̄ᴾ(τ) = C(τ)N/(φg₀) on a
+uniform lag grid (τ in a²/2D).  Outputs (temporary name, then rename):
+``benchmarks/results/hi_greenkubo_summary.json`` and ``.md``.
+
+Method, per (engine, φ, N, Δτ):
+
+* the runs' curves are averaged with equal weights (the campaign's runs have equal length;
+  a group of unequal lengths is refused), the per-lag error from the runs' block errors
+  combined (fit weights and the automatic window only);
+* κᴮ/η = (9/4)φ²g₀ ∫₀^∞ C̄ᴾ dτ (eq. 5.7 in the scaled form of
+  :mod:`micro.analysis.greenkubo`; g₀ Carnahan–Starling): the data integrated to τ_b (the lag
+  where the pooled curve turns into noise, :func:`micro.analysis.greenkubo.choose_window`)
+  plus a fitted tail A·f(τ/s) on [τ_b/4, τ_b];
+* three tails, all reported: the dilute **no-HI** curve (eq. 5.14) with A and s fitted (the
+  headline: the thesis's method for its ASDB-nf data, §5.4.2, Fig. 5.19 — "the analytical
+  curve for no hydrodynamics … has the same long-time behavior as the simulation data"),
+  the dilute **HI** curve (§3.5, ``pressure_hi``) with A and s fitted, and the runs' own
+  no-HI curve at s = 1; their spread is the tail-model systematic, and a fitted s at a bound
+  of :data:`micro.analysis.greenkubo.FIT_BOUNDS` is flagged (``timescale_at_bound``);
+* the relaxation time τ_κ(1) = ∫₀¹ τC̄ dτ / ∫₀¹ C̄ dτ (eq. 5.25 with the upper limit 1 of
+  §5.4.2) from the data alone, per run, against Table 5.5: a check of the measured curve
+  that no tail model enters;
+* the error is the scatter of the per-run integrals (same window and s, amplitude refitted)
+  over √runs — the runs are independent, so this error is honest where block errors of one
+  correlated run are not; with one run, the block error of that run (flagged).
+
+The pressure relaxes slowly (Table 5.5: τ_κ(200) ≈ 10 at φ = 0.1), so the tail beyond τ_b
+holds a large share of the integral; ``tail_fraction`` says how large.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import math
+import re
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+if str(ROOT) not in sys.path:  # run as a script from anywhere
+    sys.path.insert(0, str(ROOT))
+
+from micro.analysis.greenkubo import (  # noqa: E402
+    FIT_BOUNDS,
+    choose_window,
+    green_kubo_tail,
+    trapezoid_from_zero,
+)
+from micro.bd.engine import carnahan_starling_g0  # noqa: E402
+
+DEFAULT_RESULTS = HERE / "results" / "hi_greenkubo"
+DEFAULT_JSON = HERE / "results" / "hi_greenkubo_summary.json"
+DEFAULT_MD = HERE / "results" / "hi_greenkubo_summary.md"
+_FILE = re.compile(r"^(sd|asd)_gk_phi([0-9.]+)_N(\d+)_s(\d+)\.json$")
+#: the tails: (name in the summary, template curve, fixed time scale or None)
+TAILS = (("hi", "pressure_hi", None), ("nohi", "pressure", None),
+         ("nohi_s1", "pressure", 1.0))
+#: the headline tail (the thesis's, §5.4.2)
+HEADLINE_TAIL = "nohi"
+#: upper limit of the data-only relaxation time τ_κ (Table 5.5's τ_κ(1))
+TAU_KAPPA_LIMIT = 1.0
+
+
+def read_runs(folder: Path) -> tuple[list[dict], dict]:
+    """The campaign's run records (with their curves) and the provenance of the set: sha256
+    over the sorted file names, each followed by its bytes."""
+    if not folder.is_dir():
+        raise FileNotFoundError(f"--results {folder}: not a folder")
+    files = sorted(p for p in folder.iterdir() if _FILE.match(p.name))
+    h = hashlib.sha256()
+    runs = []
+    for p in files:
+        raw = p.read_bytes()
+        h.update(p.name.encode())
+        h.update(raw)
+        d = json.loads(raw)
+        if not d.get("ok") or d.get("cbar_pressure") is None:
+            raise ValueError(f"{p.name}: not a finished run with --correlation")
+        d["_engine"] = _FILE.match(p.name).group(1)
+        d["_file"] = p.name
+        runs.append(d)
+    return runs, {"script": "benchmarks/hi_greenkubo_analysis.py",
+                  "results_digest": h.hexdigest(), "n_files": len(files)}
+
+
+def pooled_curve(runs: list[dict]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(lag, mean C̄, per-lag error, per-run curves) of runs of one group: equal weights;
+    the error is the runs' block errors combined, √(Σ eᵢ²)/R."""
+    lags = [np.asarray(r["lag_tau"], float) for r in runs]
+    if any(lg.shape != lags[0].shape or not np.allclose(lg, lags[0]) for lg in lags):
+        raise ValueError(f"runs {[r['_file'] for r in runs]}: different lag grids")
+    steps = {int(r["steps"]) for r in runs}
+    if len(steps) > 1:
+        raise ValueError(f"runs {[r['_file'] for r in runs]}: unequal lengths {sorted(steps)} "
+                         "(the pooling weights runs equally)")
+    curves = np.array([r["cbar_pressure"] for r in runs], float)
+    errs = np.array([r["cbar_pressure_err"] for r in runs], float)
+    return lags[0], curves.mean(axis=0), np.sqrt((errs**2).sum(axis=0)) / len(runs), curves
+
+
+def kappa_b_group(phi: float, runs: list[dict]) -> dict:
+    """κᴮ/η of one group with each tail (module docstring)."""
+    lag, cm, ce, curves = pooled_curve(runs)
+    pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
+    window = choose_window(lag, cm, ce)
+    out = {"window": list(window), "prefactor": pref, "tails": {}}
+    for name, curve, fix_s in TAILS:
+        g = green_kubo_tail(lag, cm, ce, curve, window,
+                            block_cbar=curves if len(runs) > 1 else None,
+                            fix_timescale=fix_s)
+        err = g.integral_err
+        err_kind = "run scatter"
+        if len(runs) == 1:  # one run: its own block error (the runs' field is fixed-s, no-HI)
+            err = (runs[0].get("kappa_B_err") or math.nan) / pref
+            err_kind = "block error of one run"
+        out["tails"][name] = {
+            "kappa_B": pref * g.integral, "kappa_B_err": pref * err, "error_from": err_kind,
+            "amplitude": g.amplitude, "timescale": g.timescale,
+            "timescale_at_bound": fix_s is None and any(
+                abs(math.log(g.timescale / b)) < 1e-3 for b in FIT_BOUNDS["timescale"]),
+            "tail_fraction": g.tail_part / g.integral if g.integral else None,
+            "per_run": [pref * v for v in g.block_integrals]}
+    vals = [t["kappa_B"] for t in out["tails"].values()]
+    out["tail_model_spread"] = float(max(vals) - min(vals))
+    dt = float(lag[1] - lag[0])
+    k = int(round(TAU_KAPPA_LIMIT / dt))
+    if k < lag.size:
+        per = [trapezoid_from_zero(lag * c, dt, k) / trapezoid_from_zero(c, dt, k)
+               for c in curves]
+        out["tau_kappa_1"] = [float(np.mean(per)),
+                              float(np.std(per, ddof=1) / math.sqrt(len(per)))
+                              if len(per) > 1 else None]
+        out["tau_kappa_1_per_run"] = per
+    return out
+
+
+def summarise(folder: Path) -> dict:
+    """The summary: provenance; groups [{engine, phi, N, dt, runs, tau_total, pressure,
+    pressure_err, table5_2, kappa_B (headline tail), kappa_B_err, tails, table5_7, sigma,
+    ratio}]."""
+    from bulkvisc_common.provenance import utc_now
+    from closures.thesis import equilibrium, read_columns
+
+    runs, prov = read_runs(folder)
+    t52, t57 = equilibrium("5.2"), equilibrium("5.7")
+    t55 = read_columns("5.5")
+    groups = defaultdict(list)
+    for r in runs:
+        groups[(r["_engine"], round(float(r["phi"]), 4), int(r["n"]), float(r["dt"]))].append(r)
+    rows = []
+    for (eng, phi, n, dt), rs in sorted(groups.items()):
+        p = np.array([r["pressure"] for r in rs])
+        row = {"engine": eng, "phi": phi, "N": n, "dt": dt, "runs": len(rs),
+               "files": [r["_file"] for r in rs],
+               "tau_total": float(sum(r["production_tau"] for r in rs)),
+               "wall_s_per_tau": float(sum(r["wall_time_s"] for r in rs)
+                                       / sum(r["production_tau"] for r in rs)),
+               "pressure": float(p.mean()),
+               "pressure_err": (float(p.std(ddof=1) / math.sqrt(p.size)) if p.size > 1
+                                else float(rs[0]["pressure_err"]))}
+        try:
+            row["table5_2"] = list(t52.at(phi))
+            row["pressure_sigma"] = _sigma(row["pressure"], row["pressure_err"],
+                                           *row["table5_2"])
+        except Exception:  # noqa: BLE001 - a φ the table lacks
+            row["table5_2"] = None
+        row.update(kappa_b_group(phi, rs))
+        i = np.flatnonzero(np.isclose(t55["phi"], phi, atol=1e-9))
+        row["table5_5_tau_kappa_1"] = float(t55["tau_kappa_1"][i[0]]) if i.size else None
+        head = row["tails"][HEADLINE_TAIL]
+        row["kappa_B"], row["kappa_B_err"] = head["kappa_B"], head["kappa_B_err"]
+        try:
+            ref = list(t57.at(phi))
+        except Exception:  # noqa: BLE001
+            ref = None
+        row["table5_7"] = ref
+        if ref:
+            row["sigma"] = _sigma(row["kappa_B"], row["kappa_B_err"], *ref)
+            row["ratio"] = row["kappa_B"] / ref[0]
+        rows.append(row)
+    return {"provenance": {**prov, "created": utc_now(),
+                           "headline_tail": HEADLINE_TAIL,
+                           "normalisation": "kappa_B/eta = (9/4) phi^2 g0(CS) int C_bar dtau; "
+                                            "tau = t 2D/a^2"},
+            "groups": rows}
+
+
+def _sigma(v: float, e: float, ref: float, ref_e: float = 0.0) -> float | None:
+    s = math.hypot(e, ref_e)
+    return (v - ref) / s if s > 0 and math.isfinite(s) else None
+
+
+def _f(v, e=None, digits: int = 3) -> str:
+    if v is None:
+        return "–"
+    return f"{v:.{digits}f}" + ("" if e is None else f" ± {e:.{digits}f}")
+
+
+def markdown(s: dict) -> str:
+    """The human summary."""
+    pv = s["provenance"]
+    lines = ["# hi_greenkubo campaign summary", "",
+             f"`{pv['script']}`, {pv['n_files']} files, digest `{pv['results_digest'][:16]}…`, "
+             f"{pv['created']}", "",
+             "Green–Kubo κᴮ/η with HI (ASDB-nf, `--factor krylov`) against Table 5.7 "
+             "(ASDB-nf, N = 1000). Headline tail: the dilute no-HI curve with A and s fitted "
+             "(the thesis's method, §5.4.2); beside it the dilute HI curve and the no-HI "
+             "curve at s = 1. Errors: scatter of independent runs. τ_κ(1) from the data "
+             "alone against Table 5.5. `*`: fitted time scale at its bound.", "",
+             "| φ | N | runs | τ total | Π₀/nkT | Table 5.2 | τ_κ(1) | Table 5.5 | "
+             "κᴮ (no-HI tail) | tail share | 1/s | κᴮ (HI tail) | κᴮ (s = 1) | Table 5.7 | "
+             "ratio | σ |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in s["groups"]:
+        t, ref = r["tails"], r["table5_7"]
+        h = t[HEADLINE_TAIL]
+        tk = r.get("tau_kappa_1") or [None, None]
+        cells = [f"{r['phi']:g}", str(r["N"]), str(r["runs"]), f"{r['tau_total']:g}",
+                 _f(r["pressure"], r["pressure_err"]),
+                 _f(*r["table5_2"], digits=4) if r["table5_2"] else "–",
+                 _f(tk[0], tk[1]), _f(r["table5_5_tau_kappa_1"], digits=4),
+                 _f(r["kappa_B"], r["kappa_B_err"]), f"{h['tail_fraction']:.2f}",
+                 f"{1 / h['timescale']:.2f}" + ("*" if h["timescale_at_bound"] else ""),
+                 _f(t["hi"]["kappa_B"], t["hi"]["kappa_B_err"])
+                 + ("*" if t["hi"]["timescale_at_bound"] else ""),
+                 _f(t["nohi_s1"]["kappa_B"], t["nohi_s1"]["kappa_B_err"]),
+                 _f(*ref, digits=4) if ref else "–",
+                 f"{r['ratio']:.2f}" if ref else "–",
+                 f"{r['sigma']:+.1f}σ" if ref and r.get("sigma") is not None else "–"]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--results", type=Path, default=DEFAULT_RESULTS,
+                    help="folder of the campaign's JSON files")
+    ap.add_argument("--out-json", type=Path, default=DEFAULT_JSON)
+    ap.add_argument("--out-md", type=Path, default=DEFAULT_MD)
+    a = ap.parse_args(argv)
+    from bulkvisc_common.atomic import write_json_atomic, write_text_atomic
+
+    try:
+        s = summarise(a.results)
+    except (FileNotFoundError, ValueError, json.JSONDecodeError) as exc:
+        print(f"hi_greenkubo_analysis: {exc}", file=sys.stderr)
+        return 2
+    try:
+        write_json_atomic(a.out_json, s)
+        write_text_atomic(a.out_md, markdown(s))
+    except OSError as exc:
+        print(f"hi_greenkubo_analysis: output not written: {exc}", file=sys.stderr)
+        return 5
+    print(markdown(s))
+    print(f"wrote {a.out_json} and {a.out_md}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,114 @@
+"""benchmarks/hi_greenkubo_analysis.py on synthetic runs whose answer is known: curves
+A·C̄_HI(τ/s) + noise, so κᴮ/η = (9/4)φ²g₀·A·s·∫C̄_HI exactly; the pooling, the error from
+the run scatter, the refusals; and the committed summary against Table 5.7 where it exists."""
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+import hi_greenkubo_analysis as hga  # noqa: E402
+
+from micro.analysis import greenkubo as gk  # noqa: E402
+from micro.bd.engine import carnahan_starling_g0  # noqa: E402
+
+PHI, A, S = 0.3, 1.1, 2.0
+DT = 1e-3
+LAG = np.arange(0, 2.0 + DT / 2, DT)
+
+
+def _write_runs(folder: Path, seeds, noise=0.01, steps=20000, phi=PHI):
+    rng = np.random.default_rng(7)
+    exact = A * gk.pressure_curve_hi(np.maximum(LAG, 1e-12) / S)
+    for seed in seeds:
+        # one correlated offset per run (a run's curve is noisy as a whole, not per lag)
+        c = exact * (1 + noise * rng.standard_normal()) + noise * rng.standard_normal(LAG.size)
+        d = {"ok": True, "phi": phi, "n": 125, "dt": DT, "steps": steps, "seed": seed,
+             "production_tau": steps * DT, "wall_time_s": 100.0,
+             "pressure": 3.97 + 0.02 * rng.standard_normal(), "pressure_err": 0.02,
+             "kappa_B": 1.0, "kappa_B_err": 0.3,
+             "lag_tau": LAG.tolist(), "cbar_pressure": c.tolist(),
+             "cbar_pressure_err": np.full(LAG.size, noise).tolist()}
+        (folder / f"asd_gk_phi{phi:g}_N125_s{seed}.json").write_text(json.dumps(d))
+
+
+def test_recovers_the_known_integral(tmp_path):
+    """Four runs of A·C̄_HI(τ/s) with 1 % noise: the HI-tail κᴮ within 3 errors (+0.5 % for
+    the template's tabulation) of (9/4)φ²g₀·A·s·4.4095, its fitted 1/s within 5 % of 1/S;
+    the no-HI tails (the headline is the thesis's no-HI tail) are other numbers, their spread
+    reported; τ_κ(1) within 3 errors of the exact ratio of the template's moments."""
+    _write_runs(tmp_path, [1, 2, 3, 4])
+    s = hga.summarise(tmp_path)
+    (r,) = s["groups"]
+    truth = 2.25 * PHI**2 * float(carnahan_starling_g0(PHI)) * A * S * gk.CURVE_INTEGRALS[
+        "pressure_hi"]
+    hi = r["tails"]["hi"]
+    assert r["runs"] == 4 and r["tau_total"] == pytest.approx(80.0)
+    assert abs(hi["kappa_B"] - truth) < 3 * hi["kappa_B_err"] + 5e-3 * truth
+    assert hi["kappa_B_err"] > 0 and hi["error_from"] == "run scatter"
+    assert 1 / hi["timescale"] == pytest.approx(1 / S, rel=0.05)
+    assert not hi["timescale_at_bound"]
+    assert r["kappa_B"] == r["tails"]["nohi"]["kappa_B"] and r["tail_model_spread"] > 0
+    # Table 5.7 has φ = 0.3: ratio and σ are there
+    assert r["table5_7"][0] == pytest.approx(1.4483)
+    assert r["ratio"] == pytest.approx(r["kappa_B"] / 1.4483)
+    # the error is the scatter of the per-run integrals over √runs
+    per = np.array(hi["per_run"])
+    assert hi["kappa_B_err"] == pytest.approx(per.std(ddof=1) / 2, rel=1e-12)
+    t = np.linspace(0.0, 1.0, 200001)  # the template is finite at 0 and piecewise smooth
+    c = gk.pressure_curve_hi(np.maximum(t, 1e-12) / S)
+    exact = np.trapezoid(t * c, t) / np.trapezoid(c, t)
+    tk, tk_err = r["tau_kappa_1"]
+    assert abs(tk - exact) < 3 * tk_err + 2e-3
+    assert r["table5_5_tau_kappa_1"] == pytest.approx(0.2162)
+    json.dumps(s, allow_nan=False)
+
+
+def test_pooled_curve_is_the_equal_weight_mean(tmp_path):
+    _write_runs(tmp_path, [1, 2])
+    runs, _ = hga.read_runs(tmp_path)
+    lag, cm, ce, curves = hga.pooled_curve(runs)
+    np.testing.assert_allclose(cm, (np.array(runs[0]["cbar_pressure"])
+                                    + np.array(runs[1]["cbar_pressure"])) / 2, rtol=1e-14)
+    np.testing.assert_allclose(ce, math.sqrt(2) * 0.01 / 2, rtol=1e-12)
+
+
+def test_one_run_takes_its_block_error_and_says_so(tmp_path):
+    _write_runs(tmp_path, [5])
+    (r,) = hga.summarise(tmp_path)["groups"]
+    assert r["tails"]["hi"]["error_from"] == "block error of one run"
+    assert r["tails"]["nohi_s1"]["kappa_B_err"] == pytest.approx(0.3)
+
+
+def test_refusals(tmp_path, capsys):
+    _write_runs(tmp_path, [1])
+    _write_runs(tmp_path, [2], steps=10000)
+    with pytest.raises(ValueError, match="unequal lengths"):
+        hga.summarise(tmp_path)
+    bad = tmp_path / "b"
+    bad.mkdir()
+    (bad / "asd_gk_phi0.3_N125_s9.json").write_text(json.dumps({"ok": True}))
+    assert hga.main(["--results", str(bad), "--out-json", str(tmp_path / "s.json"),
+                     "--out-md", str(tmp_path / "s.md")]) == 2
+    assert "--correlation" in capsys.readouterr().err
+    assert not (tmp_path / "s.json").exists()
+    assert hga.main(["--results", str(tmp_path / "none")]) == 2
+
+
+def test_committed_summary_is_this_scripts_output():
+    """The committed summary was made from the committed runs (same digest) and every group
+    that Table 5.7 has is compared."""
+    summary = ROOT / "benchmarks" / "results" / "hi_greenkubo_summary.json"
+    if not summary.is_file():
+        pytest.skip("no committed hi_greenkubo summary yet")
+    s = json.loads(summary.read_text())
+    _, prov = hga.read_runs(hga.DEFAULT_RESULTS)
+    assert s["provenance"]["results_digest"] == prov["results_digest"]
+    for r in s["groups"]:
+        assert r["table5_7"] is not None and r["sigma"] is not None
