@@ -324,8 +324,6 @@ def thesis_hi_bulk_viscosity() -> tuple[ClosureTable, dict[str, jn.Join]]:
     data_phi = np.concatenate([z57.phi, z511.phi, c66.phi])
     phi = jn.phi_grid(data_phi)
     pe = jn.pe_grid()
-    vb, eb = jb.grid(phi, pe)
-    vh, eh = jh.grid(phi, pe)
     prov = provenance(
         "closures.build.thesis_hi_bulk_viscosity", {},
         generator="scripts/make_default_closures.py",
@@ -341,16 +339,27 @@ def thesis_hi_bulk_viscosity() -> tuple[ClosureTable, dict[str, jn.Join]]:
                        "kappa_Hinf/phi^2": sc.KAPPA_E_DILUTE_HIGH_PE_HI,
                        "source": "micro.dilute recomputed constants (closures.scaled)"},
         model="thesis ASD tables joined (closures.join.build_hi_part)")
+    table = kappa_sum_table(phi, pe, jb, jh, source="thesis tables",
+                            kappa_h_note="hydrodynamic, interparticle", provenance=prov)
+    return table, {"kappa_B": jb, "kappa_H": jh}
+
+
+def kappa_sum_table(phi: np.ndarray, pe: np.ndarray, jb: jn.Join, jh: jn.Join, *,
+                    source: str, kappa_h_note: str, provenance: dict) -> ClosureTable:
+    """κ/η = κᴮ + κᴴ on the (φ, Pe) grid from the two joins (with HI), the errors of the two
+    parts independent (added in quadrature), and the join map of each quantity
+    (:func:`_join_map`). ``kappa_h_note`` says what κᴴ is in the normalisation string."""
+    vb, eb = jb.grid(phi, pe)
+    vh, eh = jh.grid(phi, pe)
     table = ClosureTable(
         axes={"phi": phi, "pe": pe},
         values={"kappa": vb + vh, "kappa_B": vb, "kappa_H": vh},
         errors={"kappa": np.hypot(eb, eh), "kappa_B": eb, "kappa_H": eh},
-        source="thesis tables",
-        normalization=NORMALIZATION_KAPPA + "; kappa = kappa_B (Brownian) + kappa_H "
-                      "(hydrodynamic, interparticle), hydrodynamic interactions included",
-        provenance=prov)
-    table = _join_map(table, {"kappa": [jb, jh], "kappa_B": [jb], "kappa_H": [jh]})
-    return table, {"kappa_B": jb, "kappa_H": jh}
+        source=source,
+        normalization=NORMALIZATION_KAPPA + f"; kappa = kappa_B (Brownian) + kappa_H "
+                      f"({kappa_h_note}), hydrodynamic interactions included",
+        provenance=provenance)
+    return _join_map(table, {"kappa": [jb, jh], "kappa_B": [jb], "kappa_H": [jh]})
 
 
 def _analytic_table(role: str, model_name: str, params: dict, quantity: str, start: float,

@@ -73,13 +73,12 @@ from closures import thesis as th
 from closures.backing import Backer, cell_centres
 from closures.build import (
     MAX_SOURCE_BYTES,
-    NORMALIZATION_KAPPA,
     _file_digest,
     _hi_b_m0,
     _hi_h_m0,
     _hi_h_minf,
-    _join_map,
     _thesis_record,
+    kappa_sum_table,
 )
 from closures.build_records import attach_backing, phi_regions
 from closures.errors import ClosureInputError
@@ -460,8 +459,6 @@ def project_hi_bulk_viscosity(summary: dict[str, Any], record: dict[str, Any]
                           m_alt=jn._phi2g0, dilute0=1.0, dilute_inf=1.0)
     phi = jn.phi_grid(np.concatenate([zh.phi, zb.phi, cb.phi]))
     pe = jn.pe_grid()
-    vb, eb = jb.grid(phi, pe)
-    vh, eh = jh.grid(phi, pe)
     used_thesis = ["5.7", "6.4", "6.5", "6.6", "6.7", "6.8"]
     prov = provenance(
         "closures.build_hi.project_hi_bulk_viscosity", {"summary": record["file"]},
@@ -481,16 +478,9 @@ def project_hi_bulk_viscosity(summary: dict[str, Any], record: dict[str, Any]
         phi_regions=phi_regions(phi, float(min(zh.phi.min(), zb.phi.min())),
                                 float(max(zh.phi.max(), zb.phi.max()))),
         model="project SD/ASD and thesis tables joined (closures.join.build_hi_part)")
-    table = ClosureTable(
-        axes={"phi": phi, "pe": pe},
-        values={"kappa": vb + vh, "kappa_B": vb, "kappa_H": vh},
-        errors={"kappa": np.hypot(eb, eh), "kappa_B": eb, "kappa_H": eh},
-        source="sd+asd+thesis tables",
-        normalization=NORMALIZATION_KAPPA + "; kappa = kappa_B (Brownian) + kappa_H "
-                      "(hydrodynamic, interparticle: kappa'_inf - (4/3) phi/(1 - phi)), "
-                      "hydrodynamic interactions included",
-        provenance=prov)
-    table = _join_map(table, {"kappa": [jb, jh], "kappa_B": [jb], "kappa_H": [jh]})
+    table = kappa_sum_table(phi, pe, jb, jh, source="sd+asd+thesis tables",
+                            kappa_h_note="hydrodynamic, interparticle: kappa'_inf - (4/3) "
+                                         "phi/(1 - phi)", provenance=prov)
     table.provenance = {**table.provenance,
                         "regions": {q: region_summary(table, q) for q in table.quantities}}
     return table, {"kappa_B": jb, "kappa_H": jh}
