@@ -66,6 +66,7 @@ from micro.bd.engine import carnahan_starling_g0  # noqa: E402
 DEFAULT_RESULTS = HERE / "results" / "hi_greenkubo"
 DEFAULT_JSON = HERE / "results" / "hi_greenkubo_summary.json"
 DEFAULT_MD = HERE / "results" / "hi_greenkubo_summary.md"
+DEFAULT_FIGURE = HERE / "results" / "hi_greenkubo.png"
 _FILE = re.compile(r"^(sd|asd)_gk_phi([0-9.]+)_N(\d+)_s(\d+)\.json$")
 #: the tails: (name in the summary, template curve, fixed time scale or None)
 TAILS = (("hi", "pressure_hi", None), ("nohi", "pressure", None),
@@ -246,12 +247,76 @@ def markdown(s: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def figure(s: dict, folder: Path, path: Path) -> None:
+    """Two panels: the pooled C̄ᴾ(τ) of each φ with its fitted tails (no-HI: solid, HI:
+    dashed), and κᴮ/η(φ) from the three tails against Table 5.7 — the comparison the
+    campaign is for."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from bulkvisc_common.atomic import atomic_output
+    from micro.analysis.greenkubo import CURVES
+
+    runs, _ = read_runs(folder)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4))
+    for r in s["groups"]:
+        mine = [d for d in runs if d["_file"] in r["files"]]
+        lag, cm, ce, _ = pooled_curve(mine)
+        edges = np.geomspace(lag[1], lag[-1], 41)  # 20 bins a decade, for the eye only
+        idx = np.digitize(lag, edges)
+        tb = np.array([lag[idx == k].mean() for k in range(1, edges.size) if np.any(idx == k)])
+        cb = np.array([cm[idx == k].mean() for k in range(1, edges.size) if np.any(idx == k)])
+        eb = np.array([ce[idx == k].mean() for k in range(1, edges.size) if np.any(idx == k)])
+        pos = cb > 0
+        line = ax.errorbar(tb[pos], cb[pos], eb[pos], fmt=".", ms=3, lw=0.6,
+                           label=f"φ = {r['phi']:g}, N = {r['N']} ({r['runs']} runs)")[0]
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        t = np.geomspace(r["window"][0], 50.0, 60)
+        for name, ls in (("nohi", "-"), ("hi", "--")):
+            tl = r["tails"][name]
+            f = CURVES["pressure" if name == "nohi" else "pressure_hi"]
+            ax.loglog(t, tl["amplitude"] * f(t / tl["timescale"]), ls, color=line.get_color(),
+                      lw=1.4, alpha=0.8)
+    ax.set_xlabel("τ = t·2D/a²")
+    ax.set_ylabel("C̄ᴾ = C N/(φg₀) (log-binned; bins ≤ 0 not shown)")
+    ax.set_title("pooled ASDB-nf pressure autocorrelation; fitted tails\n"
+                 "(solid: dilute no-HI curve, dashed: dilute HI curve)", fontsize=8)
+    ax.set_ylim(1e-3, 20)
+    ax.legend(fontsize=6)
+    from closures.thesis import equilibrium
+
+    t57 = equilibrium("5.7")
+    keep = t57.phi <= 0.5
+    bx.errorbar(t57.phi[keep], t57.value[keep], t57.error[keep], fmt="ks-", ms=4,
+                label="thesis Table 5.7 (ASDB-nf, N = 1000)")
+    for name, mk, lab in (("nohi", "o", "no-HI tail, s fitted (headline)"),
+                          ("hi", "^", "HI tail, s fitted"), ("nohi_s1", "v", "no-HI tail, s = 1")):
+        x = [r["phi"] + {"nohi": 0, "hi": -0.004, "nohi_s1": 0.004}[name] for r in s["groups"]]
+        bx.errorbar(x, [r["tails"][name]["kappa_B"] for r in s["groups"]],
+                    [r["tails"][name]["kappa_B_err"] for r in s["groups"]], fmt=mk, ms=5,
+                    capsize=2, label=f"project, {lab}")
+    bx.set_yscale("log")
+    bx.set_xlabel("φ")
+    bx.set_ylabel("κᴮ/η (Green–Kubo, with HI)")
+    bx.set_title("Green–Kubo κᴮ with HI: project ASDB-nf vs Table 5.7", fontsize=8)
+    bx.legend(fontsize=6)
+    fig.tight_layout()
+    with atomic_output(path, keep_suffix=True) as tmp:
+        fig.savefig(tmp, format="png", dpi=120)
+    plt.close(fig)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--results", type=Path, default=DEFAULT_RESULTS,
                     help="folder of the campaign's JSON files")
     ap.add_argument("--out-json", type=Path, default=DEFAULT_JSON)
     ap.add_argument("--out-md", type=Path, default=DEFAULT_MD)
+    ap.add_argument("--figure", default=str(DEFAULT_FIGURE),
+                    help="the comparison plot (PNG; --figure '' for none)")
     a = ap.parse_args(argv)
     from bulkvisc_common.atomic import write_json_atomic, write_text_atomic
 
@@ -263,6 +328,8 @@ def main(argv=None) -> int:
     try:
         write_json_atomic(a.out_json, s)
         write_text_atomic(a.out_md, markdown(s))
+        if a.figure:
+            figure(s, a.results, Path(a.figure))
     except OSError as exc:
         print(f"hi_greenkubo_analysis: output not written: {exc}", file=sys.stderr)
         return 5

@@ -112,3 +112,17 @@ def test_committed_summary_is_this_scripts_output():
     assert s["provenance"]["results_digest"] == prov["results_digest"]
     for r in s["groups"]:
         assert r["table5_7"] is not None and r["sigma"] is not None
+
+
+def test_main_writes_summary_table_and_figure(tmp_path, capsys):
+    _write_runs(tmp_path, [1, 2])
+    out = tmp_path / "o"
+    rc = hga.main(["--results", str(tmp_path), "--out-json", str(out / "s.json"),
+                   "--out-md", str(out / "s.md"), "--figure", str(out / "f.png")])
+    assert rc == 0, capsys.readouterr().err
+    assert (out / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "| 0.3 | 125 | 2 |" in (out / "s.md").read_text()
+    assert json.loads((out / "s.json").read_text())["groups"][0]["runs"] == 2
+    rc = hga.main(["--results", str(tmp_path), "--out-json", str(out / "t.json"),
+                   "--out-md", str(out / "t.md"), "--figure", ""])
+    assert rc == 0 and not (out / "t.png").exists()
