@@ -3,7 +3,8 @@ description: 'Issue 21 item 4/5: Green-Kubo kappa_B with HI (thesis Table 5.7) f
   steps (tau = 20) per job, 4 blocks, lags to tau = 2, the scaled pressure autocorrelation kept (--correlation) so benchmarks/hi_greenkubo_analysis.py pools the runs and refits the tail. Seeds are the independent
   unit (the error is their scatter). Order: one seed at every phi, then the next. Cost per step measured at phi 0.3 / 0.4 (0.017 / 0.024 CPU s, pilots of 5000 / 2000 steps; 0.1 / 0.2 scaled), 15 % margin.
   Pilot error: kappa_B(0.3) = 1.25 +- 0.53 from tau = 5 with the fixed-timescale tail, so tau = 80 per phi (4 jobs) gives about +-0.13 (9 %); Table 5.7: 1.448 +- 0.006. Finite size: two N = 343 runs at
-  phi 0.3 after the second seed block (cost scaled from the lattice krylov step, N^0.9: 0.043 CPU s per step), since the pressure''s slow t^-3/2 decay is cut off by the periodic cell (thesis section 5.4.2).'
+  phi 0.3 after the N = 125 seeds (moved last once the first runs showed per-run errors of 15-50 %, which two runs cannot resolve a finite-size effect against) (cost scaled from the lattice krylov step,
+  N^0.9: 0.043 CPU s per step), since the pressure''s slow t^-3/2 decay is cut off by the periodic cell (thesis section 5.4.2).'
 jobs:
 - id: asd_gk_phi0.1_N125_s1350
   command:
@@ -245,66 +246,6 @@ jobs:
   outputs:
   - '{results}/hi_greenkubo/asd_gk_phi0.4_N125_s1651.json'
   estimate_cpu_s: 552
-- id: asd_gk_phi0.3_N343_s3430
-  command:
-  - '{python}'
-  - -m
-  - micro
-  - asd
-  - equilibrium
-  - --phi
-  - '0.3'
-  - --n
-  - '343'
-  - --steps
-  - '20000'
-  - --dt
-  - 1e-3
-  - --seed
-  - '3430'
-  - --blocks
-  - '4'
-  - --max-lag-tau
-  - '2'
-  - --factor
-  - krylov
-  - --correlation
-  - --no-progress
-  - --out
-  - '{results}/hi_greenkubo/asd_gk_phi0.3_N343_s3430.json'
-  outputs:
-  - '{results}/hi_greenkubo/asd_gk_phi0.3_N343_s3430.json'
-  estimate_cpu_s: 989
-- id: asd_gk_phi0.3_N343_s3431
-  command:
-  - '{python}'
-  - -m
-  - micro
-  - asd
-  - equilibrium
-  - --phi
-  - '0.3'
-  - --n
-  - '343'
-  - --steps
-  - '20000'
-  - --dt
-  - 1e-3
-  - --seed
-  - '3431'
-  - --blocks
-  - '4'
-  - --max-lag-tau
-  - '2'
-  - --factor
-  - krylov
-  - --correlation
-  - --no-progress
-  - --out
-  - '{results}/hi_greenkubo/asd_gk_phi0.3_N343_s3431.json'
-  outputs:
-  - '{results}/hi_greenkubo/asd_gk_phi0.3_N343_s3431.json'
-  estimate_cpu_s: 989
 - id: asd_gk_phi0.1_N125_s1352
   command:
   - '{python}'
@@ -545,3 +486,63 @@ jobs:
   outputs:
   - '{results}/hi_greenkubo/asd_gk_phi0.4_N125_s1653.json'
   estimate_cpu_s: 552
+- id: asd_gk_phi0.3_N343_s3430
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '343'
+  - --steps
+  - '20000'
+  - --dt
+  - 1e-3
+  - --seed
+  - '3430'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N343_s3430.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N343_s3430.json'
+  estimate_cpu_s: 989
+- id: asd_gk_phi0.3_N343_s3431
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '343'
+  - --steps
+  - '20000'
+  - --dt
+  - 1e-3
+  - --seed
+  - '3431'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N343_s3431.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N343_s3431.json'
+  estimate_cpu_s: 989
