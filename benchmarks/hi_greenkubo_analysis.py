@@ -6,7 +6,7 @@ Table 5.7, and Π₀ against Table 5.2.
     python benchmarks/hi_greenkubo_analysis.py --results DIR --out-json S.json --out-md S.md
 
 Inputs: the JSON files of ``benchmarks/campaigns/hi_greenkubo.yaml``
-(``micro asd equilibrium … --correlation --out {engine}_gk_phi…_N…_s….json``), each one
+(``micro asd equilibrium … --correlation --out {engine}_gk_phi…_N…_s…[_dt…].json``), each one
 independent run (seed) with its scaled pressure autocorrelation C̄ᴾ(τ) = C(τ)N/(φg₀) on a
 uniform lag grid (τ in a²/2D).  Outputs (temporary name, then rename):
 ``benchmarks/results/hi_greenkubo_summary.json`` and ``.md``.
@@ -67,7 +67,9 @@ DEFAULT_RESULTS = HERE / "results" / "hi_greenkubo"
 DEFAULT_JSON = HERE / "results" / "hi_greenkubo_summary.json"
 DEFAULT_MD = HERE / "results" / "hi_greenkubo_summary.md"
 DEFAULT_FIGURE = HERE / "results" / "hi_greenkubo.png"
-_FILE = re.compile(r"^(sd|asd)_gk_phi([0-9.]+)_N(\d+)_s(\d+)\.json$")
+#: run files: ``{engine}_gk_phi{φ}_N{N}_s{seed}[_dt{Δτ}].json`` (the step is read from the file;
+#: the suffix only tells the eye a non-default step)
+_FILE = re.compile(r"^(sd|asd)_gk_phi([0-9.]+)_N(\d+)_s(\d+)(?:_dt([0-9.eE+-]+))?\.json$")
 #: the tails: (name in the summary, template curve, fixed time scale or None)
 TAILS = (("hi", "pressure_hi", None), ("nohi", "pressure", None),
          ("nohi_s1", "pressure", 1.0))

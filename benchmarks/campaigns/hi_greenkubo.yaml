@@ -4,7 +4,8 @@ description: 'Issue 21 item 4/5: Green-Kubo kappa_B with HI (thesis Table 5.7) f
   unit (the error is their scatter). Order: one seed at every phi, then the next. Cost per step measured at phi 0.3 / 0.4 (0.017 / 0.024 CPU s, pilots of 5000 / 2000 steps; 0.1 / 0.2 scaled), 15 % margin.
   Pilot error: kappa_B(0.3) = 1.25 +- 0.53 from tau = 5 with the fixed-timescale tail, so tau = 80 per phi (4 jobs) gives about +-0.13 (9 %); Table 5.7: 1.448 +- 0.006. Finite size: two N = 343 runs at
   phi 0.3 after the N = 125 seeds (moved last once the first runs showed per-run errors of 15-50 %, which two runs cannot resolve a finite-size effect against) (cost scaled from the lattice krylov step,
-  N^0.9: 0.043 CPU s per step), since the pressure''s slow t^-3/2 decay is cut off by the periodic cell (thesis section 5.4.2).'
+  N^0.9: 0.043 CPU s per step), since the pressure''s slow t^-3/2 decay is cut off by the periodic cell (thesis section 5.4.2). Step: the first runs relax more slowly than Table 5.5 at phi 0.3-0.4 (tau_kappa(1)
+  +50 %); the thesis''s ASDB-nf step was 1e-3 b^2/D = 2e-3 a^2/2D, twice the default, so two runs at dt = 2e-3 (tau = 20, 10000 steps) at phi 0.3 and 0.4 follow the second seed block.'
 jobs:
 - id: asd_gk_phi0.1_N125_s1350
   command:
@@ -246,6 +247,126 @@ jobs:
   outputs:
   - '{results}/hi_greenkubo/asd_gk_phi0.4_N125_s1651.json'
   estimate_cpu_s: 552
+- id: asd_gk_phi0.3_N125_s1610_dt0.002
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '125'
+  - --steps
+  - '10000'
+  - --dt
+  - 2e-3
+  - --seed
+  - '1610'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1610_dt0.002.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1610_dt0.002.json'
+  estimate_cpu_s: 196
+- id: asd_gk_phi0.3_N125_s1611_dt0.002
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '125'
+  - --steps
+  - '10000'
+  - --dt
+  - 2e-3
+  - --seed
+  - '1611'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1611_dt0.002.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1611_dt0.002.json'
+  estimate_cpu_s: 196
+- id: asd_gk_phi0.4_N125_s1710_dt0.002
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.4'
+  - --n
+  - '125'
+  - --steps
+  - '10000'
+  - --dt
+  - 2e-3
+  - --seed
+  - '1710'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.4_N125_s1710_dt0.002.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.4_N125_s1710_dt0.002.json'
+  estimate_cpu_s: 276
+- id: asd_gk_phi0.4_N125_s1711_dt0.002
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.4'
+  - --n
+  - '125'
+  - --steps
+  - '10000'
+  - --dt
+  - 2e-3
+  - --seed
+  - '1711'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.4_N125_s1711_dt0.002.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.4_N125_s1711_dt0.002.json'
+  estimate_cpu_s: 276
 - id: asd_gk_phi0.1_N125_s1352
   command:
   - '{python}'

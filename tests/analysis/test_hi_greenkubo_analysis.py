@@ -23,19 +23,19 @@ DT = 1e-3
 LAG = np.arange(0, 2.0 + DT / 2, DT)
 
 
-def _write_runs(folder: Path, seeds, noise=0.01, steps=20000, phi=PHI):
+def _write_runs(folder: Path, seeds, noise=0.01, steps=20000, phi=PHI, dt=DT, suffix=""):
     rng = np.random.default_rng(7)
     exact = A * gk.pressure_curve_hi(np.maximum(LAG, 1e-12) / S)
     for seed in seeds:
         # one correlated offset per run (a run's curve is noisy as a whole, not per lag)
         c = exact * (1 + noise * rng.standard_normal()) + noise * rng.standard_normal(LAG.size)
-        d = {"ok": True, "phi": phi, "n": 125, "dt": DT, "steps": steps, "seed": seed,
-             "production_tau": steps * DT, "wall_time_s": 100.0,
+        d = {"ok": True, "phi": phi, "n": 125, "dt": dt, "steps": steps, "seed": seed,
+             "production_tau": steps * dt, "wall_time_s": 100.0,
              "pressure": 3.97 + 0.02 * rng.standard_normal(), "pressure_err": 0.02,
              "kappa_B": 1.0, "kappa_B_err": 0.3,
              "lag_tau": LAG.tolist(), "cbar_pressure": c.tolist(),
              "cbar_pressure_err": np.full(LAG.size, noise).tolist()}
-        (folder / f"asd_gk_phi{phi:g}_N125_s{seed}.json").write_text(json.dumps(d))
+        (folder / f"asd_gk_phi{phi:g}_N125_s{seed}{suffix}.json").write_text(json.dumps(d))
 
 
 def test_recovers_the_known_integral(tmp_path):
@@ -126,3 +126,12 @@ def test_main_writes_summary_table_and_figure(tmp_path, capsys):
     rc = hga.main(["--results", str(tmp_path), "--out-json", str(out / "t.json"),
                    "--out-md", str(out / "t.md"), "--figure", ""])
     assert rc == 0 and not (out / "t.png").exists()
+
+
+def test_runs_of_another_step_are_their_own_group(tmp_path):
+    """A ``_dt…`` file (the thesis's step) is read and grouped by its step, not pooled with
+    the default step's runs."""
+    _write_runs(tmp_path, [1, 2])
+    _write_runs(tmp_path, [3, 4], dt=2e-3, suffix="_dt0.002")
+    groups = hga.summarise(tmp_path)["groups"]
+    assert [(g["dt"], g["runs"]) for g in groups] == [(1e-3, 2), (2e-3, 2)]
