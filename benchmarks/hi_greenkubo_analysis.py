@@ -26,9 +26,10 @@ Method, per (engine, φ, N, Δτ):
   the dilute **HI** curve (§3.5, ``pressure_hi``) with A and s fitted, and the runs' own
   no-HI curve at s = 1; their spread is the tail-model systematic, and a fitted s at a bound
   of :data:`micro.analysis.greenkubo.FIT_BOUNDS` is flagged (``timescale_at_bound``);
-* the relaxation time τ_κ(1) = ∫₀¹ τC̄ dτ / ∫₀¹ C̄ dτ (eq. 5.25 with the upper limit 1 of
-  §5.4.2) from the data alone, per run, against Table 5.5: a check of the measured curve
-  that no tail model enters;
+* the high-frequency modulus K′∞b³/kT = (3φ²g₀/4π)C̄(0⁺) (the zero-time limit) against
+  Table 5.9, and the relaxation time τ_κ(1) = ∫₀¹ τC̄ dτ / ∫₀¹ C̄ dτ (eq. 5.25 with the
+  upper limit 1 of §5.4.2) from the data alone, per run, against Table 5.5: checks of the
+  measured curve that no tail model enters;
 * the error is the scatter of the per-run integrals (same window and s, amplitude refitted)
   over √runs — the runs are independent, so this error is honest where block errors of one
   correlated run are not; with one run, the block error of that run (flagged).
@@ -161,7 +162,7 @@ def summarise(folder: Path) -> dict:
 
     runs, prov = read_runs(folder)
     t52, t57 = equilibrium("5.2"), equilibrium("5.7")
-    t55 = read_columns("5.5")
+    t55, t59 = read_columns("5.5"), read_columns("5.9")
     groups = defaultdict(list)
     for r in runs:
         groups[(r["_engine"], round(float(r["phi"]), 4), int(r["n"]), float(r["dt"]))].append(r)
@@ -176,6 +177,12 @@ def summarise(folder: Path) -> dict:
                "pressure": float(p.mean()),
                "pressure_err": (float(p.std(ddof=1) / math.sqrt(p.size)) if p.size > 1
                                 else float(rs[0]["pressure_err"]))}
+        kinf = np.array([r["K_inf"] for r in rs if r.get("K_inf") is not None])
+        row["K_inf"] = [float(kinf.mean()), float(kinf.std(ddof=1) / math.sqrt(kinf.size))
+                        if kinf.size > 1 else rs[0].get("K_inf_err")] if kinf.size else None
+        j = np.flatnonzero(np.isclose(t59["phi"], phi, atol=1e-9))
+        row["table5_9"] = ([float(t59["Kinf_b3_over_kT"][j[0]]), float(t59["err"][j[0]])]
+                           if j.size else None)
         try:
             row["table5_2"] = list(t52.at(phi))
             row["pressure_sigma"] = _sigma(row["pressure"], row["pressure_err"],
@@ -225,17 +232,21 @@ def markdown(s: dict) -> str:
              "(the thesis's method, §5.4.2); beside it the dilute HI curve and the no-HI "
              "curve at s = 1. Errors: scatter of independent runs. τ_κ(1) from the data "
              "alone against Table 5.5. `*`: fitted time scale at its bound.", "",
-             "| φ | N | runs | τ total | Π₀/nkT | Table 5.2 | τ_κ(1) | Table 5.5 | "
+             "| φ | N | Δτ | runs | τ total | Π₀/nkT | Table 5.2 | K′∞b³/kT | Table 5.9 | "
+             "τ_κ(1) | Table 5.5 | "
              "κᴮ (no-HI tail) | tail share | 1/s | κᴮ (HI tail) | κᴮ (s = 1) | Table 5.7 | "
              "ratio | σ |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in s["groups"]:
         t, ref = r["tails"], r["table5_7"]
         h = t[HEADLINE_TAIL]
         tk = r.get("tau_kappa_1") or [None, None]
-        cells = [f"{r['phi']:g}", str(r["N"]), str(r["runs"]), f"{r['tau_total']:g}",
-                 _f(r["pressure"], r["pressure_err"]),
+        ki = r.get("K_inf") or [None, None]
+        cells = [f"{r['phi']:g}", str(r["N"]), f"{r['dt']:g}", str(r["runs"]),
+                 f"{r['tau_total']:g}", _f(r["pressure"], r["pressure_err"]),
                  _f(*r["table5_2"], digits=4) if r["table5_2"] else "–",
+                 _f(ki[0], ki[1], digits=4), _f(r["table5_9"][0], digits=4)
+                 if r.get("table5_9") else "–",
                  _f(tk[0], tk[1]), _f(r["table5_5_tau_kappa_1"], digits=4),
                  _f(r["kappa_B"], r["kappa_B_err"]), f"{h['tail_fraction']:.2f}",
                  f"{1 / h['timescale']:.2f}" + ("*" if h["timescale_at_bound"] else ""),

@@ -121,7 +121,7 @@ def test_main_writes_summary_table_and_figure(tmp_path, capsys):
                    "--out-md", str(out / "s.md"), "--figure", str(out / "f.png")])
     assert rc == 0, capsys.readouterr().err
     assert (out / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert "| 0.3 | 125 | 2 |" in (out / "s.md").read_text()
+    assert "| 0.3 | 125 | 0.001 | 2 |" in (out / "s.md").read_text()
     assert json.loads((out / "s.json").read_text())["groups"][0]["runs"] == 2
     rc = hga.main(["--results", str(tmp_path), "--out-json", str(out / "t.json"),
                    "--out-md", str(out / "t.md"), "--figure", ""])
