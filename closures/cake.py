@@ -73,6 +73,11 @@ PHI_C = 0.50
 PHI_A, PHI_B = 0.56, 0.58
 #: width of the ramp in which the campaign's data enter the κ anchors
 DATA_RAMP = 0.02
+#: realisations the Π₀ rate needs at the least (its glass EOS is every rate's reference):
+#: two N = 500 realisations at Pe = −1e-4 sit 0.4–1.7 % above the BMCSL EOS below the glass
+#: (up to 3.3σ of their own scatter, which one degree of freedom per bin underestimates),
+#: where twelve N = 1000 ones at −1e-3 are within 0.5 %
+MIN_PI0_RUNS = 4
 #: smallest stored κ/η (module docstring)
 KAPPA_FLOOR = 1e-6
 #: the join's relative error as a prior when no overlap with the data measures it
@@ -438,7 +443,8 @@ def build_cake(groups: Sequence[Group], polydispersity: float, join: jn.Join, *,
     """The cake pieces of one polydispersity from the campaign's groups.
 
     Per Pe the group with the largest N is used (others listed as unused). The slowest rate
-    whose data reach ``min_reach`` (the glass, where Π₀ needs it) gives Π₀; every usable rate
+    whose data reach ``min_reach`` (the glass, where Π₀ needs it) with at least
+    :data:`MIN_PI0_RUNS` realisations gives Π₀; every usable rate
     (≥ 2 realisations, ≥ 8 bins above ``phi_fit_lo``) gives κ anchors. Refused
     (:class:`ClosureInputError`) when no rate reaches ``min_reach``."""
     mine = [g for g in groups if abs(g.polydispersity - polydispersity) < 1e-9]
@@ -463,6 +469,13 @@ def build_cake(groups: Sequence[Group], polydispersity: float, join: jn.Join, *,
         raise ClosureInputError(f"S = {polydispersity:g}: no compression rate of the campaign "
                                 f"reaches phi = {min_reach:g} (rates: "
                                 f"{', '.join(f'{r.group.pe:g}' for r in rates) or 'none'})")
+    for r in [r for r in reach if len(r.group.runs) < MIN_PI0_RUNS]:
+        unused.append(f"{r.group.label}: fewer than {MIN_PI0_RUNS} realisations, not the Pi0 "
+                      "rate (and no kappa anchors if slower than the Pi0 rate)")
+    reach = [r for r in reach if len(r.group.runs) >= MIN_PI0_RUNS]
+    if not reach:
+        raise ClosureInputError(f"S = {polydispersity:g}: no compression rate that reaches phi "
+                                f"= {min_reach:g} has {MIN_PI0_RUNS} realisations for Pi0")
     slow = reach[0]
     rates = [r for r in rates if abs(r.pe) >= abs(slow.pe)]
     pi0 = QuasiStaticPressure(slow, polydispersity, distribution, phi_a, phi_b)

@@ -5,6 +5,7 @@ import importlib.util
 import json
 import logging
 import os
+import re
 import shutil
 
 import h5py
@@ -296,9 +297,11 @@ def test_every_problem_is_listed_with_its_key_path(tmp_path):
                 "closures.1: keys must be text", "closures.phi_max: expected a finite number"):
         assert key in text, text
     assert len(exc.value.problems) == 5  # phi_max unknown: the KD domain check is skipped
+    # the shipped default phi_max (the cake's jamming density) in the message
+    shipped = re.escape(f"{default_closures().phi_max:g}")
     with pytest.raises(ClosureSpecError, match=r"closures\.shear_viscosity\.phi_max: model "
                                                r"'krieger-dougherty' is defined only for phi "
-                                               r"< 0\.6, below closures\.phi_max = 0\.64"):
+                                               rf"< 0\.6, below closures\.phi_max = {shipped} "):
         validate_spec({"shear_viscosity": {"model": "krieger-dougherty", "phi_max": 0.6}})
     assert validate_spec({"shear_viscosity": {"model": "krieger-dougherty", "phi_max": 0.6},
                           "phi_max": 0.6})["shear_viscosity"]["phi_max"] == 0.6

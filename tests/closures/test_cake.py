@@ -238,6 +238,44 @@ def test_no_rate_reaching_the_glass_is_refused(tmp_path, join):
         ck.build_cake(en.load_campaign([tmp_path]), 0.1, join)
 
 
+def test_a_slowest_rate_with_few_realisations_does_not_define_pi0(tmp_path, join):
+    """Π₀ (every rate's reference in the glass) needs ck.MIN_PI0_RUNS realisations: a slower
+    rate with two is listed as unused and gives neither Π₀ nor κ anchors; the next slowest
+    with four is the Π₀ rate; with only the two-realisation rate reaching the glass the
+    build is refused, naming the rule."""
+    _synthetic_job(tmp_path / "slowest.json", -1e-4, 0.660, 5, runs=2)
+    _synthetic_job(tmp_path / "slow.json", -1e-3, 0.655, 1)
+    _synthetic_job(tmp_path / "fast.json", -1e-2, 0.645, 2)
+    cake = ck.build_cake(en.load_campaign([tmp_path]), 0.1, join)
+    assert cake.pi0.phi_jam == pytest.approx(0.655, abs=2e-3)
+    assert [r.pe for r in cake.rates] == [r.pe for r in cake.rates if abs(r.pe) > 5e-4]
+    assert any("fewer than 4 realisations, not the Pi0 rate" in u for u in cake.unused)
+    only = tmp_path / "only"
+    only.mkdir()
+    _synthetic_job(only / "slowest.json", -1e-4, 0.660, 5, runs=2)
+    _synthetic_job(only / "short.json", -1e-2, 0.645, 3, end=0.55)
+    with pytest.raises(ClosureInputError, match="has 4 realisations for Pi0"):
+        ck.build_cake(en.load_campaign([only]), 0.1, join)
+
+
+def test_the_shipped_cake_leaves_out_the_two_realisation_slowest_rate():
+    """The measurement behind ck.MIN_PI0_RUNS, on the committed campaign: the two N = 500
+    realisations at Pe = −1e-4 lie above the BMCSL EOS at every bin from φ_c + 0.02 to φ_a
+    (mean +1 %), where the twelve N = 1000 ones at −1e-3 (excess included) are within 0.5 %
+    (the shipped-table check below holds them to 2σ); the shipped Π₀ comes from the
+    latter. When more −1e-4 realisations land this test says to revisit the rule."""
+    groups, _ = bc.read_ensemble()
+    rec = _pi0_record()
+    slowest = [g for g in groups if g.polydispersity == 0.1 and abs(g.pe + 1e-4) < 1e-9]
+    if not slowest or len(slowest[0].runs) >= ck.MIN_PI0_RUNS:
+        pytest.skip("the Pe = -1e-4 group has enough realisations now: revisit MIN_PI0_RUNS")
+    b = slowest[0].bins()
+    sel = (b["phi"] >= ck.PHI_C + ck.DATA_RAMP) & (b["phi"] <= rec["quasi_static"]["phi_a"])
+    rel = b["z"][sel] / m.bmcsl_pressure(b["phi"][sel], 0.1) - 1
+    assert sel.sum() >= 6 and np.all(rel > 0) and 0.005 < rel.mean() < 0.02
+    assert "Pe = -0.001, N = 1000" in json.dumps(rec["quasi_static"])
+
+
 # --------------------------------------------------------------------------------------------
 # The shipped default
 # --------------------------------------------------------------------------------------------
