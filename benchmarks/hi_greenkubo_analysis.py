@@ -20,12 +20,14 @@ Method, per (engine, φ, N, Δτ):
   :mod:`micro.analysis.greenkubo`; g₀ Carnahan–Starling): the data integrated to τ_b (the lag
   where the pooled curve turns into noise, :func:`micro.analysis.greenkubo.choose_window`)
   plus a fitted tail A·f(τ/s) on [τ_b/4, τ_b];
-* three tails, all reported: the dilute **no-HI** curve (eq. 5.14) with A and s fitted (the
-  headline: the thesis's method for its ASDB-nf data, §5.4.2, Fig. 5.19 — "the analytical
-  curve for no hydrodynamics … has the same long-time behavior as the simulation data"),
-  the dilute **HI** curve (§3.5, ``pressure_hi``) with A and s fitted, and the runs' own
-  no-HI curve at s = 1; their spread is the tail-model systematic, and a fitted s at a bound
-  of :data:`micro.analysis.greenkubo.FIT_BOUNDS` is flagged (``timescale_at_bound``);
+* four tails, all reported: the dilute **no-HI** curve (eq. 5.14) in the time scaled by the
+  data's relaxation time, s = τ_κ(1)/τ_κ,f(1), amplitude fitted (the headline: the thesis's
+  method for its ASDB-nf data, §5.4.2, eq. 5.41 and Fig. 5.19 — "the analytical curve for
+  no hydrodynamics … has the same long-time behavior as the simulation data");
+  the no-HI curve with A and s both fitted; the dilute **HI** curve (§3.5,
+  ``pressure_hi``) with A and s fitted; and the runs' own no-HI curve at s = 1.  Their
+  spread is the tail-model systematic; an s at a bound of
+  :data:`micro.analysis.greenkubo.FIT_BOUNDS` is flagged (``timescale_at_bound``);
 * the high-frequency modulus K′∞b³/kT = (3φ²g₀/4π)C̄(0⁺) (the zero-time limit) against
   Table 5.9, and the relaxation time τ_κ(1) = ∫₀¹ τC̄ dτ / ∫₀¹ C̄ dτ (eq. 5.25 with the
   upper limit 1 of §5.4.2) from the data alone, per run, against Table 5.5: checks of the
@@ -57,6 +59,7 @@ if str(ROOT) not in sys.path:  # run as a script from anywhere
     sys.path.insert(0, str(ROOT))
 
 from micro.analysis.greenkubo import (  # noqa: E402
+    CURVES,
     FIT_BOUNDS,
     choose_window,
     green_kubo_tail,
@@ -71,11 +74,13 @@ DEFAULT_FIGURE = HERE / "results" / "hi_greenkubo.png"
 #: run files: ``{engine}_gk_phi{φ}_N{N}_s{seed}[_dt{Δτ}].json`` (the step is read from the file;
 #: the suffix only tells the eye a non-default step)
 _FILE = re.compile(r"^(sd|asd)_gk_phi([0-9.]+)_N(\d+)_s(\d+)(?:_dt([0-9.eE+-]+))?\.json$")
-#: the tails: (name in the summary, template curve, fixed time scale or None)
-TAILS = (("hi", "pressure_hi", None), ("nohi", "pressure", None),
-         ("nohi_s1", "pressure", 1.0))
-#: the headline tail (the thesis's, §5.4.2)
-HEADLINE_TAIL = "nohi"
+#: the tails: (name in the summary, template curve, time scale: None = fitted with the
+#: amplitude, "tau_kappa" = matched to the data's τ_κ(1), a number = fixed)
+TAILS = (("nohi_tau1", "pressure", "tau_kappa"), ("nohi", "pressure", None),
+         ("hi", "pressure_hi", None), ("nohi_s1", "pressure", 1.0))
+#: the headline tail (the thesis's, §5.4.2: the no-HI curve in the time scaled by the
+#: relaxation time τ_κ(1) of the data, eq. 5.41 for φ ≤ 0.35)
+HEADLINE_TAIL = "nohi_tau1"
 #: upper limit of the data-only relaxation time τ_κ (Table 5.5's τ_κ(1))
 TAU_KAPPA_LIMIT = 1.0
 
@@ -117,13 +122,44 @@ def pooled_curve(runs: list[dict]) -> tuple[np.ndarray, np.ndarray, np.ndarray, 
     return lags[0], curves.mean(axis=0), np.sqrt((errs**2).sum(axis=0)) / len(runs), curves
 
 
+def template_tau_kappa(curve: str, s: float, limit: float = 1.0) -> float:
+    """τ_κ(limit) = ∫₀^limit τ f(τ/s) dτ / ∫₀^limit f(τ/s) dτ of a template in time scale s
+    (substituting τ = s·u and u = v², which removes the τ^{-1/2} of the no-HI curve)."""
+    from scipy.integrate import quad
+
+    f = CURVES[curve]
+    top = math.sqrt(limit / s)
+    num = quad(lambda v: 2 * v**3 * float(f(v * v)), 0.0, top, limit=200)[0]
+    den = quad(lambda v: 2 * v * float(f(v * v)), 0.0, top, limit=200)[0]
+    return s * num / den
+
+
+def scaled_timescale(curve: str, tau_kappa_1: float) -> float:
+    """The thesis's temporal scaling (§5.4.2, eq. 5.41 for φ ≤ 0.35): the time scale is the
+    ratio of relaxation times τ_κ(1), here the data's over the dilute template's at s = 1
+    (the φ → 0 reference: the template's 0.2702 against Table 5.5's 0.2912 at φ = 0.05),
+    kept within :data:`micro.analysis.greenkubo.FIT_BOUNDS`.  A ratio, not a root: τ_κ(1)
+    with its fixed upper limit is nearly flat in s for the τ^{-1/2} template (0.249 / 0.270 /
+    0.287 at s = 0.5 / 1 / 2), so matching it would be ill-conditioned."""
+    lo, hi = FIT_BOUNDS["timescale"]
+    return float(min(max(tau_kappa_1 / template_tau_kappa(curve, 1.0), lo), hi))
+
+
 def kappa_b_group(phi: float, runs: list[dict]) -> dict:
     """κᴮ/η of one group with each tail (module docstring)."""
     lag, cm, ce, curves = pooled_curve(runs)
     pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
     window = choose_window(lag, cm, ce)
     out = {"window": list(window), "prefactor": pref, "tails": {}}
+    dt = float(lag[1] - lag[0])
+    k1 = int(round(TAU_KAPPA_LIMIT / dt))
+    tk_data = (trapezoid_from_zero(lag * cm, dt, k1) / trapezoid_from_zero(cm, dt, k1)
+               if k1 < lag.size else None)
     for name, curve, fix_s in TAILS:
+        if fix_s == "tau_kappa":
+            if tk_data is None:
+                continue
+            fix_s = scaled_timescale(curve, tk_data)
         g = green_kubo_tail(lag, cm, ce, curve, window,
                             block_cbar=curves if len(runs) > 1 else None,
                             fix_timescale=fix_s)
@@ -135,8 +171,8 @@ def kappa_b_group(phi: float, runs: list[dict]) -> dict:
         out["tails"][name] = {
             "kappa_B": pref * g.integral, "kappa_B_err": pref * err, "error_from": err_kind,
             "amplitude": g.amplitude, "timescale": g.timescale,
-            "timescale_at_bound": fix_s is None and any(
-                abs(math.log(g.timescale / b)) < 1e-3 for b in FIT_BOUNDS["timescale"]),
+            "timescale_at_bound": any(abs(math.log(g.timescale / b)) < 1e-3
+                                      for b in FIT_BOUNDS["timescale"]),
             "tail_fraction": g.tail_part / g.integral if g.integral else None,
             "per_run": [pref * v for v in g.block_integrals]}
     vals = [t["kappa_B"] for t in out["tails"].values()]
@@ -192,7 +228,8 @@ def summarise(folder: Path) -> dict:
         row.update(kappa_b_group(phi, rs))
         i = np.flatnonzero(np.isclose(t55["phi"], phi, atol=1e-9))
         row["table5_5_tau_kappa_1"] = float(t55["tau_kappa_1"][i[0]]) if i.size else None
-        head = row["tails"][HEADLINE_TAIL]
+        head = row["tails"].get(HEADLINE_TAIL) or row["tails"]["nohi_s1"]
+        row["headline_tail"] = HEADLINE_TAIL if HEADLINE_TAIL in row["tails"] else "nohi_s1"
         row["kappa_B"], row["kappa_B_err"] = head["kappa_B"], head["kappa_B_err"]
         try:
             ref = list(t57.at(phi))
@@ -228,18 +265,23 @@ def markdown(s: dict) -> str:
              f"`{pv['script']}`, {pv['n_files']} files, digest `{pv['results_digest'][:16]}…`, "
              f"{pv['created']}", "",
              "Green–Kubo κᴮ/η with HI (ASDB-nf, `--factor krylov`) against Table 5.7 "
-             "(ASDB-nf, N = 1000). Headline tail: the dilute no-HI curve with A and s fitted "
-             "(the thesis's method, §5.4.2); beside it the dilute HI curve and the no-HI "
-             "curve at s = 1. Errors: scatter of independent runs. τ_κ(1) from the data "
-             "alone against Table 5.5. `*`: fitted time scale at its bound.", "",
+             "(ASDB-nf, N = 1000). Headline tail: the dilute no-HI curve in the time scaled "
+             "by the data's τ_κ(1) (the thesis's method, §5.4.2); beside it the no-HI curve "
+             "with A and s fitted, the dilute HI curve with A and s fitted, and the no-HI "
+             "curve at s = 1. Errors: scatter of independent runs (one run: its block "
+             "error). τ_κ(1) and K′∞ from the data alone against Tables 5.5 and 5.9. `*`: "
+             "time scale at its bound.", "",
              "| φ | N | Δτ | runs | τ total | Π₀/nkT | Table 5.2 | K′∞b³/kT | Table 5.9 | "
-             "τ_κ(1) | Table 5.5 | "
-             "κᴮ (no-HI tail) | tail share | 1/s | κᴮ (HI tail) | κᴮ (s = 1) | Table 5.7 | "
-             "ratio | σ |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "τ_κ(1) | Table 5.5 | κᴮ (τ_κ-scaled tail) | tail share | s | "
+             "κᴮ (A, s fitted) | κᴮ (HI tail) | κᴮ (s = 1) | Table 5.7 | ratio | σ |",
+             "|" + "---|" * 20]
+
+    def tail(t: dict) -> str:
+        return _f(t["kappa_B"], t["kappa_B_err"]) + ("*" if t["timescale_at_bound"] else "")
+
     for r in s["groups"]:
         t, ref = r["tails"], r["table5_7"]
-        h = t[HEADLINE_TAIL]
+        h = t.get(HEADLINE_TAIL)
         tk = r.get("tau_kappa_1") or [None, None]
         ki = r.get("K_inf") or [None, None]
         cells = [f"{r['phi']:g}", str(r["N"]), f"{r['dt']:g}", str(r["runs"]),
@@ -248,13 +290,11 @@ def markdown(s: dict) -> str:
                  _f(ki[0], ki[1], digits=4), _f(r["table5_9"][0], digits=4)
                  if r.get("table5_9") else "–",
                  _f(tk[0], tk[1]), _f(r["table5_5_tau_kappa_1"], digits=4),
-                 _f(r["kappa_B"], r["kappa_B_err"]), f"{h['tail_fraction']:.2f}",
-                 f"{1 / h['timescale']:.2f}" + ("*" if h["timescale_at_bound"] else ""),
-                 _f(t["hi"]["kappa_B"], t["hi"]["kappa_B_err"])
-                 + ("*" if t["hi"]["timescale_at_bound"] else ""),
-                 _f(t["nohi_s1"]["kappa_B"], t["nohi_s1"]["kappa_B_err"]),
+                 tail(h) if h else "–", f"{h['tail_fraction']:.2f}" if h else "–",
+                 f"{h['timescale']:.2f}" if h else "–",
+                 tail(t["nohi"]), tail(t["hi"]), tail(t["nohi_s1"]),
                  _f(*ref, digits=4) if ref else "–",
-                 f"{r['ratio']:.2f}" if ref else "–",
+                 f"{r['ratio']:.2f}" if ref and r.get("ratio") is not None else "–",
                  f"{r['sigma']:+.1f}σ" if ref and r.get("sigma") is not None else "–"]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
@@ -270,7 +310,6 @@ def figure(s: dict, folder: Path, path: Path) -> None:
     import matplotlib.pyplot as plt
 
     from bulkvisc_common.atomic import atomic_output
-    from micro.analysis.greenkubo import CURVES
 
     runs, _ = read_runs(folder)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4))
@@ -288,15 +327,17 @@ def figure(s: dict, folder: Path, path: Path) -> None:
         ax.set_xscale("log")
         ax.set_yscale("log")
         t = np.geomspace(r["window"][0], 50.0, 60)
-        for name, ls in (("nohi", "-"), ("hi", "--")):
-            tl = r["tails"][name]
-            f = CURVES["pressure" if name == "nohi" else "pressure_hi"]
+        for name, ls in (("nohi_tau1", "-"), ("hi", "--")):
+            tl = r["tails"].get(name)
+            if tl is None:
+                continue
+            f = CURVES["pressure_hi" if name == "hi" else "pressure"]
             ax.loglog(t, tl["amplitude"] * f(t / tl["timescale"]), ls, color=line.get_color(),
                       lw=1.4, alpha=0.8)
     ax.set_xlabel("τ = t·2D/a²")
     ax.set_ylabel("C̄ᴾ = C N/(φg₀) (log-binned; bins ≤ 0 not shown)")
     ax.set_title("pooled ASDB-nf pressure autocorrelation; fitted tails\n"
-                 "(solid: dilute no-HI curve, dashed: dilute HI curve)", fontsize=8)
+                 "(solid: no-HI curve, τ_κ-scaled; dashed: dilute HI curve)", fontsize=8)
     ax.set_ylim(1e-3, 20)
     ax.legend(fontsize=6)
     from closures.thesis import equilibrium
@@ -305,11 +346,13 @@ def figure(s: dict, folder: Path, path: Path) -> None:
     keep = t57.phi <= 0.5
     bx.errorbar(t57.phi[keep], t57.value[keep], t57.error[keep], fmt="ks-", ms=4,
                 label="thesis Table 5.7 (ASDB-nf, N = 1000)")
-    for name, mk, lab in (("nohi", "o", "no-HI tail, s fitted (headline)"),
-                          ("hi", "^", "HI tail, s fitted"), ("nohi_s1", "v", "no-HI tail, s = 1")):
-        x = [r["phi"] + {"nohi": 0, "hi": -0.004, "nohi_s1": 0.004}[name] for r in s["groups"]]
-        bx.errorbar(x, [r["tails"][name]["kappa_B"] for r in s["groups"]],
-                    [r["tails"][name]["kappa_B_err"] for r in s["groups"]], fmt=mk, ms=5,
+    for name, mk, dx, lab in (("nohi_tau1", "o", 0.0, "no-HI tail, τ_κ-scaled (headline)"),
+                              ("nohi", "s", -0.006, "no-HI tail, A and s fitted"),
+                              ("hi", "^", -0.003, "HI tail, A and s fitted"),
+                              ("nohi_s1", "v", 0.003, "no-HI tail, s = 1")):
+        rows = [r for r in s["groups"] if name in r["tails"]]
+        bx.errorbar([r["phi"] + dx for r in rows], [r["tails"][name]["kappa_B"] for r in rows],
+                    [r["tails"][name]["kappa_B_err"] for r in rows], fmt=mk, ms=5,
                     capsize=2, label=f"project, {lab}")
     bx.set_yscale("log")
     bx.set_xlabel("φ")

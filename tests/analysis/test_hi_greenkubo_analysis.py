@@ -54,7 +54,11 @@ def test_recovers_the_known_integral(tmp_path):
     assert hi["kappa_B_err"] > 0 and hi["error_from"] == "run scatter"
     assert 1 / hi["timescale"] == pytest.approx(1 / S, rel=0.05)
     assert not hi["timescale_at_bound"]
-    assert r["kappa_B"] == r["tails"]["nohi"]["kappa_B"] and r["tail_model_spread"] > 0
+    head = r["tails"]["nohi_tau1"]
+    assert r["kappa_B"] == head["kappa_B"] and r["headline_tail"] == "nohi_tau1"
+    assert r["tail_model_spread"] > 0
+    # the headline's time scale is the data's τ_κ(1) over the no-HI template's (0.2702)
+    assert head["timescale"] == pytest.approx(r["tau_kappa_1"][0] / 0.27017, rel=1e-3)
     # Table 5.7 has φ = 0.3: ratio and σ are there
     assert r["table5_7"][0] == pytest.approx(1.4483)
     assert r["ratio"] == pytest.approx(r["kappa_B"] / 1.4483)
@@ -135,3 +139,20 @@ def test_runs_of_another_step_are_their_own_group(tmp_path):
     _write_runs(tmp_path, [3, 4], dt=2e-3, suffix="_dt0.002")
     groups = hga.summarise(tmp_path)["groups"]
     assert [(g["dt"], g["runs"]) for g in groups] == [(1e-3, 2), (2e-3, 2)]
+
+
+def test_template_relaxation_time_and_the_scaled_timescale():
+    """τ_κ(1) of the no-HI template by adaptive quadrature against a fine trapezoid sum in
+    v = √τ (its τ^{-1/2} is integrable), nearly flat in s (why the scale is a ratio, not a root),
+    and the ratio rule with its bounds."""
+    v = np.linspace(1e-12, 1.0, 200_001)  # τ = v²: 2v f(v²) is smooth at 0
+    g = 2 * v * gk.CURVES["pressure"](v * v)
+    direct = np.trapezoid(v * v * g, v) / np.trapezoid(g, v)
+    assert hga.template_tau_kappa("pressure", 1.0) == pytest.approx(direct, rel=1e-6)
+    assert hga.template_tau_kappa("pressure", 1.0) == pytest.approx(0.27017, rel=1e-4)
+    vals = [hga.template_tau_kappa("pressure", x) for x in (0.5, 1.0, 2.0)]
+    assert vals[0] < vals[1] < vals[2] and vals[2] - vals[0] < 0.05
+    assert hga.scaled_timescale("pressure", 0.27017) == pytest.approx(1.0, rel=1e-4)
+    assert hga.scaled_timescale("pressure", 0.405) == pytest.approx(1.5, rel=1e-3)
+    assert hga.scaled_timescale("pressure", 1e-3) == gk.FIT_BOUNDS["timescale"][0]
+    assert hga.scaled_timescale("pressure", 10.0) == gk.FIT_BOUNDS["timescale"][1]
