@@ -301,8 +301,8 @@ def markdown(s: dict) -> str:
 
 
 def figure(s: dict, folder: Path, path: Path) -> None:
-    """Two panels: the pooled C̄ᴾ(τ) of each φ with its fitted tails (no-HI: solid, HI:
-    dashed), and κᴮ/η(φ) from the three tails against Table 5.7 — the comparison the
+    """Two panels: the pooled C̄ᴾ(τ) of each φ with two of its tails (no-HI τ_κ-scaled: solid, HI:
+    dashed), and κᴮ/η(φ) from the four tails against Table 5.7 — the comparison the
     campaign is for."""
     import matplotlib
 
