@@ -8,7 +8,10 @@ description: 'Issue 20 stage 1 production: BD (no HI) compression to jamming of 
   s, -1e-2: 68 s, -0.1: 13 s, N = 1000, S = 0.1; S = 0 at -1e-2: 42 s; -1e-4 at N = 500 scaled from -1e-3) with a 15 % margin; total 5.4 core-hours. kappa_P at |Pe| <= 1e-2 is below the statistical resolution
   of these runs (Pi - Pi0 ~ 4 kappa |Pe|/(3 phi) << the error of Pi); they give Pi0(phi) up to the glass and phi_J(Pe). Reordered after the first job (the machine runs production at ~30 % of a core while
   helpers work): one block of every (S, Pe) first, then the extra realisations. Finite-size check (fifth sitting): the two N = 500 realisations at Pe -1e-4 sit 0.4-1.7 % above the BMCSL EOS below the glass
-  (up to 3.3 sigma) where the N = 1000 Pe -1e-3 ones are within 0.5 %; two jobs of 2 realisations at N = 500, Pe -1e-3 (est. 300 CPU s each) tell an N = 500 size effect from a rate effect.'
+  (up to 3.3 sigma) where the N = 1000 Pe -1e-3 ones are within 0.5 %; two jobs of 2 realisations at N = 500, Pe -1e-3 (est. 300 CPU s each) tell an N = 500 size effect from a rate effect. Result of the
+  check: at Pe -1e-3 the N = 500 realisations (4) sit +2.39 +- 0.63 % above BMCSL below the glass against +2.23 +- 0.26 % for N = 1000: no size effect within 0.7 %. The Pe -1e-4 pair''s +1.28 % is then
+  not N = 500; two more Pe -1e-4 realisations (b2, b3; 2518 CPU s measured for b1) make the 4 that MIN_PI0_RUNS asks for and tell whether the dense-fluid excess is rate-dependent (kappa at -1e-4 would be
+  ~5x the -1e-3 one) or scatter.'
 jobs:
 - id: jam_s0.1_pe-0.01_N1000_b0
   command:
@@ -210,3 +213,23 @@ jobs:
   outputs:
   - '{results}/bd_jamming/jam_s0.1_pe-0.001_N500_b1.json'
   estimate_cpu_s: 693
+- id: jam_s0.1_pe-0.0001_N500_b2
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_jamming/ckpt && {python} -m micro bd compress --pe -0.0001 --n 500 --runs 1 --seed 21042 --phi-start 0.40 --phi-end 0.66 --pressure-stop 100 --polydispersity 0.1 --phi-targets
+    0.45 0.5 0.52 0.55 0.58 0.6 0.62 --checkpoint {results}/bd_jamming/ckpt/jam_s0.1_pe-0.0001_N500_b2.h5 --json > {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b2.json.tmp && mv {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b2.json.tmp
+    {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b2.json
+  outputs:
+  - '{results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b2.json'
+  estimate_cpu_s: 2895
+- id: jam_s0.1_pe-0.0001_N500_b3
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_jamming/ckpt && {python} -m micro bd compress --pe -0.0001 --n 500 --runs 1 --seed 21043 --phi-start 0.40 --phi-end 0.66 --pressure-stop 100 --polydispersity 0.1 --phi-targets
+    0.45 0.5 0.52 0.55 0.58 0.6 0.62 --checkpoint {results}/bd_jamming/ckpt/jam_s0.1_pe-0.0001_N500_b3.h5 --json > {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b3.json.tmp && mv {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b3.json.tmp
+    {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b3.json
+  outputs:
+  - '{results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b3.json'
+  estimate_cpu_s: 2895
