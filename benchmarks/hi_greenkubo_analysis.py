@@ -34,7 +34,9 @@ Method, per (engine, φ, N, Δτ):
   measured curve that no tail model enters;
 * the error is the scatter of the per-run integrals (same window and s, amplitude refitted)
   over √runs — the runs are independent, so this error is honest where block errors of one
-  correlated run are not; with one run, the block error of that run (flagged).
+  correlated run are not; with one run, the block error of that run (flagged). The error
+  has runs − 1 degrees of freedom (``error_dof``): from two runs it is itself uncertain by
+  a factor of a few, so a σ in the table is a guide, not a test.
 
 The pressure relaxes slowly (Table 5.5: τ_κ(200) ≈ 10 at φ = 0.1), so the tail beyond τ_b
 holds a large share of the integral; ``tail_fraction`` says how large.
@@ -170,6 +172,7 @@ def kappa_b_group(phi: float, runs: list[dict]) -> dict:
             err_kind = "block error of one run"
         out["tails"][name] = {
             "kappa_B": pref * g.integral, "kappa_B_err": pref * err, "error_from": err_kind,
+            "error_dof": len(runs) - 1 if len(runs) > 1 else None,
             "amplitude": g.amplitude, "timescale": g.timescale,
             "timescale_at_bound": any(abs(math.log(g.timescale / b)) < 1e-3
                                       for b in FIT_BOUNDS["timescale"]),
