@@ -261,9 +261,10 @@ def test_a_slowest_rate_with_few_realisations_does_not_define_pi0(tmp_path, join
 def test_the_shipped_cake_leaves_out_the_few_realisation_slowest_rate():
     """The measurement behind ck.MIN_PI0_RUNS, on the committed campaign: the N = 500
     realisations at Pe = −1e-4 (two, then three) lie above the BMCSL EOS at every bin from
-    φ_c + 0.02 to φ_a (mean +1.3 %), where the twelve N = 1000 ones at −1e-3 (excess included) are within 0.5 %
-    (the shipped-table check below holds them to 2σ); the shipped Π₀ comes from the
-    latter. When more −1e-4 realisations land this test says to revisit the rule."""
+    φ_c + 0.02 to φ_a (mean +1.3 %), where the twelve N = 1000 ones at −1e-3 (excess
+    included) are within 0.5 % (the shipped-table check below holds them to 2σ); the
+    shipped Π₀ comes from the latter. When more −1e-4 realisations land this test says to
+    revisit the rule."""
     groups, _ = bc.read_ensemble()
     rec = _pi0_record()
     slowest = [g for g in groups if g.polydispersity == 0.1 and abs(g.pe + 1e-4) < 1e-9]
