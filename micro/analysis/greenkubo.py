@@ -148,13 +148,11 @@ def pressure_curve_hi(tau):
     autocorrelations (the thesis fits the dilute curves with a rescaled time, §5.4)."""
     lt, lc = _hi_table()
     t = np.asarray(tau, float)
-    x = np.log(np.maximum(t, HI_TEMPLATE_TAU[0]))
-    out = np.exp(np.interp(x, lt, lc))
-    far = t > HI_TEMPLATE_TAU[-1]
-    if np.any(far):
-        out = np.where(far, math.exp(lc[-1]) * (np.maximum(t, 1.0) / HI_TEMPLATE_TAU[-1])
-                       ** -1.5, out)
-    return out
+    tt = np.atleast_1d(t)
+    out = np.exp(np.interp(np.log(np.maximum(tt, HI_TEMPLATE_TAU[0])), lt, lc))
+    far = tt > HI_TEMPLATE_TAU[-1]
+    out[far] = math.exp(lc[-1]) * (tt[far] / HI_TEMPLATE_TAU[-1]) ** -1.5
+    return out.reshape(t.shape)[()]
 
 
 def _hi_tail_integral(x: float) -> float:
