@@ -60,7 +60,8 @@ FILES = {
 #: the value column of each equilibrium table
 _EQUILIBRIUM_COLUMNS = {"5.1": "Pi0_over_nkT", "5.2": "Pi0_over_nkT",
                         "5.6": "kappaB_over_eta", "5.7": "kappaB_over_eta",
-                        "5.8": "kappaB_over_eta", "5.11": "kappa_inf_over_eta",
+                        "5.8": "kappaB_over_eta", "5.9": "Kinf_b3_over_kT",
+                        "5.10": "Kinf_b3_over_kT", "5.11": "kappa_inf_over_eta",
                         "5.12": "etaB_over_eta", "5.13": "etaB_over_eta"}
 
 
@@ -118,7 +119,8 @@ def pe_from_row(row: np.ndarray, phi: np.ndarray, kind: str) -> np.ndarray:
 
 
 def equilibrium(number: str, folder: str | Path | None = None) -> Points:
-    """An equilibrium table (5.1, 5.2, 5.6, 5.7, 5.8, 5.11, 5.12, 5.13): value and error vs φ."""
+    """An equilibrium table (5.1, 5.2, 5.6–5.11, 5.12, 5.13 but not the relaxation times of
+    5.3–5.5): value and error vs φ."""
     if number not in _EQUILIBRIUM_COLUMNS:
         raise ClosureInputError(f"Table {number} is not an equilibrium (value, err) table; "
                                 f"those are {sorted(_EQUILIBRIUM_COLUMNS)}")
