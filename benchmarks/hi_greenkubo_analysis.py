@@ -124,6 +124,16 @@ def pooled_curve(runs: list[dict]) -> tuple[np.ndarray, np.ndarray, np.ndarray, 
     return lags[0], curves.mean(axis=0), np.sqrt((errs**2).sum(axis=0)) / len(runs), curves
 
 
+def tau_kappa(lag: np.ndarray, c: np.ndarray, limit: float = TAU_KAPPA_LIMIT) -> float | None:
+    """τ_κ(limit) = ∫₀^limit τC̄ dτ / ∫₀^limit C̄ dτ of a measured curve on its uniform lag
+    grid (trapezoid from 0, eq. 5.25); ``None`` if the lags stop short of ``limit``."""
+    dt = float(lag[1] - lag[0])
+    k = int(round(limit / dt))
+    if k >= lag.size:
+        return None
+    return trapezoid_from_zero(lag * c, dt, k) / trapezoid_from_zero(c, dt, k)
+
+
 def template_tau_kappa(curve: str, s: float, limit: float = 1.0) -> float:
     """τ_κ(limit) = ∫₀^limit τ f(τ/s) dτ / ∫₀^limit f(τ/s) dτ of a template in time scale s
     (substituting τ = s·u and u = v², which removes the τ^{-1/2} of the no-HI curve)."""
@@ -153,10 +163,7 @@ def kappa_b_group(phi: float, runs: list[dict]) -> dict:
     pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
     window = choose_window(lag, cm, ce)
     out = {"window": list(window), "prefactor": pref, "tails": {}}
-    dt = float(lag[1] - lag[0])
-    k1 = int(round(TAU_KAPPA_LIMIT / dt))
-    tk_data = (trapezoid_from_zero(lag * cm, dt, k1) / trapezoid_from_zero(cm, dt, k1)
-               if k1 < lag.size else None)
+    tk_data = tau_kappa(lag, cm)
     for name, curve, fix_s in TAILS:
         if fix_s == "tau_kappa":
             if tk_data is None:
@@ -180,11 +187,8 @@ def kappa_b_group(phi: float, runs: list[dict]) -> dict:
             "per_run": [pref * v for v in g.block_integrals]}
     vals = [t["kappa_B"] for t in out["tails"].values()]
     out["tail_model_spread"] = float(max(vals) - min(vals))
-    dt = float(lag[1] - lag[0])
-    k = int(round(TAU_KAPPA_LIMIT / dt))
-    if k < lag.size:
-        per = [trapezoid_from_zero(lag * c, dt, k) / trapezoid_from_zero(c, dt, k)
-               for c in curves]
+    if tk_data is not None:
+        per = [tau_kappa(lag, c) for c in curves]
         out["tau_kappa_1"] = [float(np.mean(per)),
                               float(np.std(per, ddof=1) / math.sqrt(len(per)))
                               if len(per) > 1 else None]
@@ -197,11 +201,19 @@ def summarise(folder: Path) -> dict:
     pressure_err, table5_2, kappa_B (headline tail), kappa_B_err, tails, table5_7, sigma,
     ratio}]."""
     from bulkvisc_common.provenance import utc_now
+    from closures.errors import ClosureInputError
     from closures.thesis import equilibrium, read_columns
 
     runs, prov = read_runs(folder)
-    t52, t57 = equilibrium("5.2"), equilibrium("5.7")
-    t55, t59 = read_columns("5.5"), read_columns("5.9")
+    t52, t57, t59 = equilibrium("5.2"), equilibrium("5.7"), equilibrium("5.9")
+    t55 = read_columns("5.5")  # relaxation times: not a (value, error) table
+
+    def at(table, phi: float) -> list[float] | None:
+        try:
+            return list(table.at(phi))
+        except ClosureInputError:  # a φ the table lacks
+            return None
+
     groups = defaultdict(list)
     for r in runs:
         groups[(r["_engine"], round(float(r["phi"]), 4), int(r["n"]), float(r["dt"]))].append(r)
@@ -219,25 +231,18 @@ def summarise(folder: Path) -> dict:
         kinf = np.array([r["K_inf"] for r in rs if r.get("K_inf") is not None])
         row["K_inf"] = [float(kinf.mean()), float(kinf.std(ddof=1) / math.sqrt(kinf.size))
                         if kinf.size > 1 else rs[0].get("K_inf_err")] if kinf.size else None
-        j = np.flatnonzero(np.isclose(t59["phi"], phi, atol=1e-9))
-        row["table5_9"] = ([float(t59["Kinf_b3_over_kT"][j[0]]), float(t59["err"][j[0]])]
-                           if j.size else None)
-        try:
-            row["table5_2"] = list(t52.at(phi))
+        row["table5_9"] = at(t59, phi)
+        row["table5_2"] = at(t52, phi)
+        if row["table5_2"]:
             row["pressure_sigma"] = _sigma(row["pressure"], row["pressure_err"],
                                            *row["table5_2"])
-        except Exception:  # noqa: BLE001 - a φ the table lacks
-            row["table5_2"] = None
         row.update(kappa_b_group(phi, rs))
         i = np.flatnonzero(np.isclose(t55["phi"], phi, atol=1e-9))
         row["table5_5_tau_kappa_1"] = float(t55["tau_kappa_1"][i[0]]) if i.size else None
         head = row["tails"].get(HEADLINE_TAIL) or row["tails"]["nohi_s1"]
         row["headline_tail"] = HEADLINE_TAIL if HEADLINE_TAIL in row["tails"] else "nohi_s1"
         row["kappa_B"], row["kappa_B_err"] = head["kappa_B"], head["kappa_B_err"]
-        try:
-            ref = list(t57.at(phi))
-        except Exception:  # noqa: BLE001
-            ref = None
+        ref = at(t57, phi)
         row["table5_7"] = ref
         if ref:
             row["sigma"] = _sigma(row["kappa_B"], row["kappa_B_err"], *ref)
