@@ -445,9 +445,10 @@ def build_cake(groups: Sequence[Group], polydispersity: float, join: jn.Join, *,
 
     Per Pe the group with the largest N is used (others listed as unused). The slowest rate
     whose data reach ``min_reach`` (the glass, where Π₀ needs it) with at least
-    :data:`MIN_PI0_RUNS` realisations gives Π₀; every usable rate
-    (≥ 2 realisations, ≥ 8 bins above ``phi_fit_lo``) gives κ anchors. Refused
-    (:class:`ClosureInputError`) when no rate reaches ``min_reach``."""
+    :data:`MIN_PI0_RUNS` realisations gives Π₀; every usable rate (≥ 2 realisations, ≥ 8
+    bins above ``phi_fit_lo``) at least as fast gives κ anchors (a slower one has no Π₀
+    below its own pressure to be measured against). Refused (:class:`ClosureInputError`)
+    when no rate reaches ``min_reach``, or none that does has :data:`MIN_PI0_RUNS`."""
     mine = [g for g in groups if abs(g.polydispersity - polydispersity) < 1e-9]
     by_pe: dict[float, Group] = {}
     unused = []
