@@ -74,8 +74,9 @@ PHI_A, PHI_B = 0.56, 0.58
 #: width of the ramp in which the campaign's data enter the κ anchors
 DATA_RAMP = 0.02
 #: realisations the Π₀ rate needs at the least (its glass EOS is every rate's reference):
-#: two N = 500 realisations at Pe = −1e-4 sit 0.4–1.7 % above the BMCSL EOS below the glass
-#: (up to 3.3σ of their own scatter, which one degree of freedom per bin underestimates),
+#: two N = 500 realisations at Pe = −1e-4 sit 0.4–1.7 % above the BMCSL EOS plus their
+#: viscous excess below the glass (up to 3.3σ of their own scatter, which one degree of
+#: freedom per bin underestimates),
 #: where twelve N = 1000 ones at −1e-3 are within 0.5 % — not a size effect: four N = 500
 #: realisations at −1e-3 agree with the N = 1000 ones there within 0.7 %
 MIN_PI0_RUNS = 4
