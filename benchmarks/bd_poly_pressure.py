@@ -41,21 +41,25 @@ def table_5_1() -> dict:
     return {float(r[0]): dict(zip(head, map(float, r))) for r in rows[1:]}
 
 
-def point(s, phi, n, tau, dts, seed, t51):
+def point(s, phi, n, tau, dts, seed, t51, equilibrate_tau=3.0, blocks=10):
     radii = size_radii(n, s)
     t0 = time.process_time()
     st, info = dense_state(n, phi, np.random.default_rng(seed), dt=2e-4,
-                           equilibrate_tau=3.0, progress=False, radii=radii)
+                           equilibrate_tau=equilibrate_tau, progress=False, radii=radii)
     rows = []
     for dt in dts:
         r = equilibrium_run(phi, n, dt, int(round(tau / dt)), seed=seed, initial_state=st,
-                            blocks=10, progress=False)
+                            blocks=blocks, progress=False)
         rows.append({"dt": dt, "pressure": r.pressure, "pressure_err": r.pressure_err})
         print(json.dumps({"s": s, "phi": phi, **rows[-1]}), flush=True)
     pb = float(bmcsl_pressure(phi, radii))
     cs = float(bmcsl_pressure(phi))
     out = {"polydispersity": s, "phi": phi, "n": n, "tau": tau, "rows": rows,
-           "pressure_bmcsl": pb, "pressure_cs": cs, "crystallised": info.crystallised}
+           "pressure_bmcsl": pb, "pressure_cs": cs, "crystallised": info.crystallised,
+           "equilibration": {"tau": equilibrate_tau, "equilibrated": info.equilibrated,
+                             "pressure_first_half": info.pressure_first_half,
+                             "pressure_second_half": info.pressure_second_half,
+                             "pressure_half_err": info.pressure_half_err}}
     at = next((r for r in rows if r["dt"] == 2e-4), None)
     if at is not None and phi in t51:
         fac = t51[phi]["Pi0_over_nkT"] / cs
@@ -87,10 +91,15 @@ def main():
     ap.add_argument("--tau", type=float, default=8.0)
     ap.add_argument("--dt", type=float, nargs="+", default=[1e-4, 2e-4, 5e-4, 1e-3])
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--equilibrate-tau", type=float, default=3.0,
+                    help="equilibration of each dense state at dt 2e-4 before the runs "
+                         "(tau; >= 50 above phi 0.52, where the fluid relaxes slowly)")
+    ap.add_argument("--blocks", type=int, default=10)
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     t51 = table_5_1()
-    pts = [point(s, p, a.n, a.tau, a.dt, a.seed, t51) for s in a.s for p in a.phi]
+    pts = [point(s, p, a.n, a.tau, a.dt, a.seed, t51, a.equilibrate_tau, a.blocks)
+           for s in a.s for p in a.phi]
     print(f"{'S':>5} {'phi':>5} {'BMCSL':>8} {'CS':>8} {'BD 2e-4':>16} {'expected':>9} "
           f"{'sig':>5} {'Pi0(dt->0)':>16} {'sig':>5}")
     for q in pts:
