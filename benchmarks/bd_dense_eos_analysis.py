@@ -12,16 +12,17 @@ outputs (:func:`closures.ensemble.load_campaign`).  Z = Π/nkT throughout.
 
 Per φ of the equilibrium runs:
 
-* ``dt0``: Z(Δτ → 0) by the √Δτ extrapolation of the runs (the leading error of the
-  potential-free step), against BMCSL of the run's own radii;
+* ``dt0``: Z(Δτ → 0) and the step-bias coefficient k of this state,
+  :func:`closures.ensemble.fit_step_bias` (1/Z_raw linear in √Δτ, slope k/6: the correction
+  the cake applies, solved for the state's Z), against BMCSL of the run's own radii;
 * ``at_2e-4``: Z at the thesis step Δτ = 2·10⁻⁴ with the step bias removed as the cake
-  removes it from the compressions, Z/(1 − k c_eff), c_eff = √Δτ Z/6, k = 1.6 ± 0.1
-  (:func:`closures.ensemble.bias_corrected`); its error ⊕ the k systematic;
+  removes it from the compressions, Z/(1 − k(φ) c_eff), c_eff = √Δτ Z/6, k(φ) the shipped
+  :data:`closures.ensemble.STEP_BIAS`; its error ⊕ the k(φ) ± σ_k systematic;
 * for every S = 0.1 compression rate: its bias-corrected Z interpolated (linearly between
   the merged bins' mean φ) at φ, and its excess over the equilibrium value at 2e-4,
   ΔZ = Z_Pe − Z_eq, in % of Z_eq.  Below Z = 21 the compressions ran at Δτ = 2e-4, the
   equilibrium runs' step: both carry the same bias, corrected the same way, so the k
-  systematic cancels in ΔZ (to 0.1·|Δc_eff|·Z, < 0.01 %) and is left out of its error.
+  systematic cancels in ΔZ (to σ_k·|Δc_eff|·Z, < 0.01 %) and is left out of its error.
   The excess implies κ/η = (3/4)φ ΔZ/|Pe_v| (thesis eq. 6.7, Pe on the volume-equivalent
   radius as in the cake); beside it the same with BMCSL as Π₀, as the shipped cake has it.
 
@@ -46,7 +47,13 @@ ROOT = HERE.parent
 if str(ROOT) not in sys.path:  # run as a script from anywhere
     sys.path.insert(0, str(ROOT))
 
-from closures.ensemble import BIAS_K, BIAS_K_ERR, bias_corrected, load_campaign  # noqa: E402
+from closures.ensemble import (  # noqa: E402
+    STEP_BIAS,
+    StepBias,
+    bias_corrected,
+    fit_step_bias,
+    load_campaign,
+)
 
 DEFAULT_EOS = HERE / "results" / "bd_dense_eos"
 DEFAULT_JAMMING = HERE / "results" / "bd_jamming"
@@ -79,24 +86,25 @@ def read_points(folder: Path) -> tuple[list[dict], dict]:
 def equilibrium_row(p: dict) -> dict:
     """The equilibrium Z of one point, extrapolated and at the thesis step (module doc)."""
     pb = p["pressure_bmcsl"]
-    x = p["extrapolated"]
+    x = fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"]) for r in p["rows"])))
     at = next((r for r in p["rows"] if math.isclose(r["dt"], THESIS_DT)), None)
     if at is None:
         raise ValueError(f"{p['_file']}: no run at dt = {THESIS_DT:g} at phi = {p['phi']:g}")
     z = at["pressure"]
-    zc = float(bias_corrected(z, THESIS_DT))
-    k_sys = 0.5 * abs(float(bias_corrected(z, THESIS_DT, BIAS_K + BIAS_K_ERR))
-                      - float(bias_corrected(z, THESIS_DT, BIAS_K - BIAS_K_ERR)))
+    k = STEP_BIAS.k(p["phi"])
+    zc = float(bias_corrected(z, THESIS_DT, k))
+    k_sys = 0.5 * abs(float(bias_corrected(z, THESIS_DT, StepBias(1.0).k(p["phi"])))
+                      - float(bias_corrected(z, THESIS_DT, StepBias(-1.0).k(p["phi"]))))
     stat = at["pressure_err"] * zc / z
     err = math.hypot(stat, k_sys)
     return {"phi": p["phi"], "n": p["n"], "tau": p["tau"], "file": p["_file"],
             "bmcsl": pb,
-            "dt0": {"z": x["pi0_dt0"], "err": x["pi0_dt0_err"],
-                    "dev_pct": 100 * (x["pi0_dt0"] / pb - 1),
-                    "dev_pct_err": 100 * x["pi0_dt0_err"] / pb,
-                    "sigma": (x["pi0_dt0"] - pb) / x["pi0_dt0_err"],
+            "dt0": {"z": x["z0"], "err": x["z0_err"], "k_fit": x["k"], "k_fit_err": x["k_err"],
+                    "chi2": x["chi2"], "dof": x["dof"],
+                    "dev_pct": 100 * (x["z0"] / pb - 1), "dev_pct_err": 100 * x["z0_err"] / pb,
+                    "sigma": (x["z0"] - pb) / x["z0_err"],
                     "steps": [r["dt"] for r in p["rows"]]},
-            "at_2e-4": {"z_raw": z, "z_raw_err": at["pressure_err"], "z": zc,
+            "at_2e-4": {"z_raw": z, "z_raw_err": at["pressure_err"], "k": float(k), "z": zc,
                         "err_stat": stat, "err_k": k_sys, "err": err,
                         "dev_pct": 100 * (zc / pb - 1), "dev_pct_err": 100 * err / pb,
                         "sigma": (zc - pb) / err},
@@ -152,27 +160,29 @@ def compare(pts: list[dict], groups, prov: dict) -> dict:
         rows.append(r)
     return {"what": "equilibrium BD Z of the S = 0.1 mixture vs BMCSL and vs the bd_jamming "
                     "compressions at the same phi", "points": rows,
-            "provenance": {**prov, "bias_k": [BIAS_K, BIAS_K_ERR]}}
+            "provenance": {**prov, "step_bias": STEP_BIAS.record()}}
 
 
 def markdown(s: dict) -> str:
     lines = ["# Equilibrium BD pressure of the S = 0.1 mixture at φ 0.52–0.56",
              "",
-             "Z = Π/nkT.  dt → 0: √Δτ extrapolation; 2e-4: the thesis step, bias removed with "
-             f"k = {BIAS_K} ± {BIAS_K_ERR} (error includes the k systematic).",
+             "Z = Π/nkT.  Δτ → 0 and k: the fit 1/Z = 1/Z₀ + (k/6)√Δτ over the steps; 2e-4: "
+             "the thesis step, bias removed with the shipped k(φ) (error includes its "
+             "systematic).",
              "",
-             "| φ | N | τ per step | BMCSL | Z (Δτ → 0) | vs BMCSL | Z (2e-4, corrected) | "
-             "vs BMCSL | equilibration halves |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| φ | N | τ per step | BMCSL | Z (Δτ → 0) | vs BMCSL | k (χ²/dof) | k(φ) shipped | "
+             "Z (2e-4, corrected) | vs BMCSL | equilibration halves |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in s["points"]:
         d, a, e = r["dt0"], r["at_2e-4"], r["equilibration"] or {}
         halves = (f"{e['pressure_first_half']:.3f} / {e['pressure_second_half']:.3f} ± "
                   f"{e['pressure_half_err']:.3f}" if e else "–")
         lines.append(f"| {r['phi']:g} | {r['n']} | {r['tau']:g} | {r['bmcsl']:.4f} | "
                      f"{d['z']:.3f} ± {d['err']:.3f} | {d['dev_pct']:+.2f} ± "
-                     f"{d['dev_pct_err']:.2f} % ({d['sigma']:+.1f}σ) | {a['z']:.3f} ± "
-                     f"{a['err']:.3f} | {a['dev_pct']:+.2f} ± {a['dev_pct_err']:.2f} % "
-                     f"({a['sigma']:+.1f}σ) | {halves} |")
+                     f"{d['dev_pct_err']:.2f} % ({d['sigma']:+.1f}σ) | {d['k_fit']:.3f} ± "
+                     f"{d['k_fit_err']:.3f} ({d['chi2']:.2g}/{d['dof']}) | {a['k']:.3f} | "
+                     f"{a['z']:.3f} ± {a['err']:.3f} | {a['dev_pct']:+.2f} ± "
+                     f"{a['dev_pct_err']:.2f} % ({a['sigma']:+.1f}σ) | {halves} |")
     lines += ["",
               "Compressions (bd_jamming, S = 0.1, bias-corrected, interpolated at φ): excess "
               "over the equilibrium Z at 2e-4 (same step, same correction) and the κ it implies, "

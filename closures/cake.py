@@ -16,9 +16,10 @@ Pe_k (:func:`closures.ensemble.fit_branch`; k = 1 the slowest):
         Π₀ = (1 − w) Π_EOS + w Z₁,      w = 0 below φ_a, 1 above φ_b.
 
     Its divergence is Z₁'s, at φ_J of the slowest rate: the ``phi_max`` of the bundle. Errors:
-    w·(Z₁'s error ⊕ the step-bias systematic (k = 1.6 ± 0.1) ⊕, beyond the slowest rate's last
-    bin, the spread of its divergence |Δφ_J|/(φ_J − φ), Δφ_J the difference between the fitted
-    form's φ_J and the realisations' free-volume fits on Z ≥ 30).
+    w·(Z₁'s error ⊕ the step-bias systematic (k(φ) ± σ_k,
+    :class:`closures.ensemble.StepBias`) ⊕, beyond the slowest rate's last bin, the spread
+    of its divergence |Δφ_J|/(φ_J − φ), Δφ_J the difference between the fitted form's φ_J
+    and the realisations' free-volume fits on Z ≥ 30).
 
 :class:`CakeBulkViscosity` — κ(φ, Pe) for φ ≥ φ_c (0.5)
     κ = prior × a correction factor through anchors at the simulated rates. The prior is the
@@ -59,11 +60,11 @@ from scipy.interpolate import PchipInterpolator
 from closures import join as jn
 from closures import models as m
 from closures.backing import Backer
-from closures.ensemble import BIAS_K, BIAS_K_ERR, Branch, Group, fit_branch
+from closures.ensemble import Branch, Group, StepBias, fit_branch
 from closures.errors import ClosureInputError
 
-__all__ = ["smoothstep", "QuasiStaticPressure", "CakeBulkViscosity", "CakeSet", "build_cake",
-           "KAPPA_FLOOR", "Z_CAP", "PHI_C"]
+__all__ = ["smoothstep", "EquationOfState", "QuasiStaticPressure", "CakeBulkViscosity",
+           "CakeSet", "build_cake", "KAPPA_FLOOR", "Z_CAP", "PHI_C"]
 
 #: where the cake construction starts (below: the fluid closures, unchanged)
 PHI_C = 0.50
@@ -80,6 +81,21 @@ DATA_RAMP = 0.02
 #: where twelve N = 1000 ones at −1e-3 are within 0.5 % — not a size effect: four N = 500
 #: realisations at −1e-3 agree with the N = 1000 ones there within 0.7 %
 MIN_PI0_RUNS = 4
+#: the equilibrium EOS of the S = 0.1 mixture (uniform diameters) measured by the project's BD
+#: where the dense fluid leaves BMCSL: (φ, Z₀/Z_BMCSL − 1, standard error), Z₀ the Δτ → 0
+#: pressure of :func:`closures.ensemble.fit_step_bias` over runs at four steps from one state
+#: (benchmarks/results/bd_dense_eos/: N = 1000, τ = 40 per step, 50 τ equilibrated;
+#: ``tests/closures/test_cake.py`` refits them from those files). At φ ≤ 0.5 the project's
+#: BD agrees with BMCSL (docs/bd.md: φ 0.3, 0.4, 0.5 at S = 0.1 and 0.2; at 0.5, S = 0.1,
+#: +0.03 ± 0.67 % by the same fit), so δ = 0 there.
+EOS_CORRECTION_NODES: dict[float, tuple[tuple[float, float, float], ...]] = {
+    0.1: ((0.52, -0.0009, 0.0018),
+          (0.54, 0.0104, 0.0030),
+          (0.56, 0.0129, 0.0046)),
+}
+#: the correction's form, δ = a·(φ − φ₀)^p above φ₀ (0 below: BMCSL verified there); p = 2
+#: keeps Z and dZ/dφ continuous at φ₀
+EOS_CORRECTION_PHI0, EOS_CORRECTION_POWER = 0.50, 2
 #: smallest stored κ/η (module docstring)
 KAPPA_FLOOR = 1e-6
 #: the join's relative error as a prior when no overlap with the data measures it
@@ -87,6 +103,65 @@ PRIOR_REL_DEFAULT = 0.5
 #: a rate's Z beyond its own φ_J is held near this cap (compressions at that rate cannot get
 #: there; the table stays finite and stiff)
 Z_CAP = 1e7
+
+
+@dataclass(frozen=True)
+class EquationOfState:
+    """The equilibrium fluid's Z(φ) below the glass: BMCSL (Carnahan–Starling for S = 0) times
+    1 + δ(φ), δ = a·(φ − φ₀)², φ₀ = 0.50, fitted (weighted least squares; the error of a
+    scaled by the Birge ratio when χ²/dof > 1) to the project's equilibrium BD where it is
+    measured (:data:`EOS_CORRECTION_NODES`, S = 0.1); δ = 0 below φ₀ and for other S (BMCSL
+    as printed). Z and dZ/dφ are continuous at φ₀. Beyond the last node (0.56) the form is
+    continued into the glass blend (:data:`PHI_A` … :data:`PHI_B`), where its weight falls
+    to zero.
+
+    Measured (docs/bd.md): δ = −0.09 ± 0.18 %, +1.04 ± 0.30 %, +1.29 ± 0.46 % at φ = 0.52,
+    0.54, 0.56 — the metastable fluid's pressure rising above the analytic equation past
+    freezing, as simulations of equal spheres show (Speedy, J. Phys. Condens. Matter 9, 8591
+    (1997); Kolafa, Labík & Malijevský, Phys. Chem. Chem. Phys. 6, 2335 (2004)). The fit:
+    a = 4.2 ± 1.4 (Birge-scaled), χ² = 3.8 for 2 dof, every node within 1.4σ; p = 1 leaves
+    0.52 at 2.3σ (χ² 7.5), p = 3 fits about as well (χ² 4.7) but bends later."""
+
+    polydispersity: float
+    distribution: str
+
+    @property
+    def nodes(self) -> tuple[tuple[float, float, float], ...]:
+        for s, nodes in EOS_CORRECTION_NODES.items():
+            if abs(s - self.polydispersity) < 1e-9 and self.distribution == "uniform":
+                return nodes
+        return ()
+
+    def fit(self) -> dict[str, float]:
+        """a, its error, χ² and dof of δ = a·(φ − φ₀)^p over the nodes (a = 0 without)."""
+        if not self.nodes:
+            return {"a": 0.0, "a_err": 0.0, "chi2": 0.0, "dof": 0}
+        x, d, e = (np.array(c, float) for c in zip(*self.nodes))
+        f = np.maximum(x - EOS_CORRECTION_PHI0, 0.0) ** EOS_CORRECTION_POWER
+        w = 1.0 / e ** 2
+        a = float(np.sum(w * f * d) / np.sum(w * f * f))
+        chi2 = float(np.sum(w * (d - a * f) ** 2))
+        dof = max(x.size - 1, 1)
+        a_err = float(np.sqrt(1.0 / np.sum(w * f * f)) * max(1.0, np.sqrt(chi2 / dof)))
+        return {"a": a, "a_err": a_err, "chi2": chi2, "dof": dof}
+
+    def correction(self, phi: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+        """(δ(φ), its standard error)."""
+        f = self.fit()
+        x = np.maximum(np.asarray(phi, float) - EOS_CORRECTION_PHI0, 0.0) ** EOS_CORRECTION_POWER
+        return f["a"] * x, f["a_err"] * x
+
+    def __call__(self, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(Z, standard error) of the equilibrium fluid."""
+        z = m.bmcsl_pressure(phi, self.polydispersity, self.distribution)
+        d, de = self.correction(phi)
+        return z * (1.0 + d), z * de
+
+    def record(self) -> dict[str, Any]:
+        return {"base": "carnahan-starling" if self.polydispersity == 0 else "bmcsl",
+                "correction": "Z = Z_base (1 + delta), delta = a (phi - phi0)^p above phi0",
+                "phi0": EOS_CORRECTION_PHI0, "p": EOS_CORRECTION_POWER,
+                "nodes_phi_delta_err": [list(n) for n in self.nodes], **self.fit()}
 
 
 def smoothstep(x: np.ndarray) -> np.ndarray:
@@ -103,7 +178,7 @@ def _branch_label(g: Group) -> str:
 
 @dataclass
 class RateBranches:
-    """One rate: its branch at k = 1.6 and at the bias bounds k = 1.5, 1.7."""
+    """One rate: its branch at the measured step bias k(φ) and at its bounds k(φ) ± σ_k(φ)."""
 
     group: Group
     central: Branch
@@ -130,8 +205,8 @@ class RateBranches:
 
     @classmethod
     def of(cls, group: Group, phi_lo: float) -> RateBranches:
-        return cls(group, *(fit_branch(group, k, phi_lo) for k in
-                            (BIAS_K, BIAS_K - BIAS_K_ERR, BIAS_K + BIAS_K_ERR)))
+        return cls(group, *(fit_branch(group, StepBias(shift), phi_lo) for shift in
+                            (0.0, -1.0, 1.0)))
 
 
 class QuasiStaticPressure:
@@ -145,6 +220,7 @@ class QuasiStaticPressure:
         self.slow = slow
         self.polydispersity = polydispersity
         self.distribution = distribution
+        self.equilibrium = EquationOfState(polydispersity, distribution)
         self.phi_a, self.phi_b = float(phi_a), float(phi_b)
 
     @property
@@ -152,7 +228,8 @@ class QuasiStaticPressure:
         return self.slow.central.phi_jam
 
     def eos(self, phi: np.ndarray) -> np.ndarray:
-        return m.bmcsl_pressure(phi, self.polydispersity, self.distribution)
+        """Z of the equilibrium fluid (:class:`EquationOfState`)."""
+        return self.equilibrium(phi)[0]
 
     def weight(self, phi: np.ndarray) -> np.ndarray:
         return smoothstep((np.asarray(phi, float) - self.phi_a) / (self.phi_b - self.phi_a))
@@ -173,14 +250,15 @@ class QuasiStaticPressure:
         w = self.weight(phi)
         safe = np.where(w > 0, phi, 0.5)
         zb, eb = self.slow.z(safe)
-        val = (1.0 - w) * self.eos(phi) + w * np.where(w > 0, zb, 0.0)
+        ze, ee = self.equilibrium(phi)
+        val = (1.0 - w) * ze + w * np.where(w > 0, zb, 0.0)
         sys = 0.5 * np.abs(self.slow.z(safe, self.slow.high)[0]
                            - self.slow.z(safe, self.slow.low)[0])
         beyond = phi > self.slow.phi_end
         div = np.where(beyond, zb * self.slow.divergence_spread()
                        / np.maximum(self.phi_jam - phi, 1e-12), 0.0)
         err = w * np.sqrt(eb ** 2 + sys ** 2 + div ** 2)
-        return val, np.where(w > 0, err, 0.0)
+        return val, np.hypot((1.0 - w) * ee, np.where(w > 0, err, 0.0))
 
     def phi_at(self, z: float) -> float:
         """φ where Π₀ = z (above φ_b)."""
@@ -194,21 +272,26 @@ class QuasiStaticPressure:
         eos = ("Carnahan-Starling" if self.polydispersity == 0 else
                f"BMCSL mixture EOS, S = {self.polydispersity:g} ({self.distribution})")
         a = Backer("analytic", f"Pi0: {eos} (the equilibrium fluid; the project's BD agrees "
-                               "after the step bias, docs/bd.md)")
+                               "at phi <= 0.5 after the step bias, docs/bd.md)")
+        nodes = self.equilibrium.nodes
+        e = Backer("simulation", f"Pi0: {eos} x (1 + delta), delta fitted to the project's "
+                                 f"equilibrium BD at phi = "
+                                 f"{', '.join(f'{n[0]:g}' for n in nodes)} (bd_dense_eos)")
+        lo_sim = (nodes[0][0] + nodes[1][0]) / 2 if len(nodes) > 1 else np.inf
         s = Backer("simulation", f"Pi0: {_branch_label(self.slow.group)}, bias-corrected, "
                                  "smooth free-volume form")
         x = Backer("extrapolation", f"Pi0: the slowest rate's form continued beyond its last "
                                     f"bin (phi = {self.slow.phi_end:.4g}) to its divergence "
                                     f"at phi_J = {self.phi_jam:.5g}")
         w = self.weight(phi)
-        return [a if wi < 0.5 else (x if p > self.slow.phi_end else s)
+        return [(e if p >= lo_sim else a) if wi < 0.5 else (x if p > self.slow.phi_end else s)
                 for p, wi in zip(np.asarray(phi, float), w)]
 
     def record(self) -> dict[str, Any]:
         local, local_err, n = self.slow.group.phi_jam()
         return {"form": "Pi0 = (1 - w) Pi_EOS + w Z_slow, w = smoothstep5((phi - phi_a)/"
                         "(phi_b - phi_a))",
-                "eos": "bmcsl", "polydispersity": self.polydispersity,
+                "eos": self.equilibrium.record(), "polydispersity": self.polydispersity,
                 "distribution": self.distribution, "phi_a": self.phi_a, "phi_b": self.phi_b,
                 "slowest_rate": self.slow.central.record(),
                 "bias_bounds": [self.slow.low.record(), self.slow.high.record()],
@@ -322,6 +405,8 @@ class CakeBulkViscosity:
         phi = np.asarray(phi, float)
         p0, e0 = self.pi0(phi)
         w = self.pi0.weight(phi)
+        # the slowest rate's excess is measured against the equilibrium fluid below the glass
+        e_eq = (1.0 - w) * self.pi0.equilibrium(phi)[1]
         v = smoothstep((phi - PHI_C) / DATA_RAMP)
         slow = self.rates[0]
         p0_lo = self.pi0.with_branch(phi, slow.low)
@@ -338,8 +423,8 @@ class CakeBulkViscosity:
                                - (self.z_rate(r, phi, r.low) - p0_lo))
             kd = fac * (z - p0)
             hidden = w * k1 * abs(slow.pe) / abs(r.pe) if k > 0 else np.zeros(phi.size)
-            ed = np.sqrt((fac * ez) ** 2 + (fac * e0) ** 2 * (k > 0) + (fac * sys) ** 2
-                         + hidden ** 2)
+            ed = np.sqrt((fac * ez) ** 2 + (fac * (e0 if k > 0 else e_eq)) ** 2
+                         + (fac * sys) ** 2 + hidden ** 2)
             kp, ep = self.prior(phi, np.full(phi.size, r.pe))
             wd = v ** 2 / ed ** 2 * ((1.0 - w) ** 2 if k == 0 else 1.0)
             wp = 1.0 / ep ** 2

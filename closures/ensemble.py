@@ -16,15 +16,25 @@ a job whose output says ``crystallised`` keeps only the bins that lie entirely b
 stored bond-order φ with no crystal-like realisation (the crystal appeared somewhere in the
 next Δφ = 0.02, so nothing above that φ is kept).
 
-The step-size bias (derived in docs/bd.md from ``benchmarks/bd_jamming_step_bias.py``)
------------------------------------------------------------------------------------
+The step-size bias (measured in docs/bd.md)
+------------------------------------------
 The engine's pressure is low by a relative −k·c_eff, c_eff = √Δτ·Z/6 (the step's Brownian
-displacement over the free-volume gap 6⟨b⟩/Z), k = 1.6 ± 0.1, the same at φ = 0.3 – 0.61 with
-the fixed and the adaptive step. Every realisation's bin is corrected as Z/(1 − k·c_eff) with its
-own Δτ and Z (:func:`bias_corrected`); the uncertainty of k is carried by rebuilding with
-k = 1.5 and 1.7 (:data:`BIAS_K_ERR`), not as a statistical error, because it is common to every
-bin and rate. This is the treatment of the monodisperse Table 5.1 comparison in docs/bd.md
-(there the Table 5.1 / Carnahan–Starling ratio at Δτ = 2e-4, i.e. the same −1.6 c_eff).
+displacement over the free-volume gap 6⟨b⟩/Z). Every realisation's bin is corrected as
+Z/(1 − k·c_eff) with its own Δτ and Z (:func:`bias_corrected`); equivalently 1/Z_raw =
+1/Z + (k/6)√Δτ, so k is six times the slope of 1/Z against √Δτ at fixed state. k depends on
+the state (:class:`StepBias`, :data:`BIAS_K_NODES`): 1.32–1.52 in the dense equilibrium
+fluid (φ = 0.50–0.56, step series Δτ = 5e-5 … 1e-3 of ``benchmarks/bd_poly_pressure.py``,
+the φ = 0.52–0.56 ones the ``bd_dense_eos`` campaign's) and
+1.84–1.96 in the compressed glass (φ = 0.58, 0.61, the adaptive-step series of
+``benchmarks/bd_jamming_step_bias.py``, refitted in this convention), linear in φ between the
+nodes and held beyond them. (The constant k = 1.6 used before this measurement — the glass
+series fitted as Z₀(1 − k c) with c from Z₀, which differs from this convention at second
+order — over-corrected the dense fluid by 0.1–0.3·c_eff, up to 1 % of Z at φ 0.52, and
+under-corrected the glass by ≈ 0.3·c_eff ≈ 1.5 %; with BMCSL ≈ 1 % low at φ 0.54–0.56
+(:class:`closures.cake.EquationOfState`) this was the offset of the slowest compressions over
+the equation of state: benchmarks/CAMPAIGNS.md, bd_jamming.) The uncertainty of k is carried by
+rebuilding with k(φ) ± its node errors (``StepBias(±1)``), not as a statistical error, because
+it is common to every bin and rate.
 
 Smoothing one rate (:func:`fit_branch`)
 --------------------------------------
@@ -73,13 +83,25 @@ from scipy.optimize import least_squares
 from bulkvisc_common.limits import read_text_limited
 from closures.errors import ClosureInputError
 
-__all__ = ["BIAS_K", "BIAS_K_ERR", "BIN_WIDTH", "Run", "Group", "Branch", "read_job",
-           "load_campaign", "bias_corrected", "fit_branch", "ensemble_record",
-           "groups_from_record", "ENSEMBLE_FORMAT"]
+__all__ = ["BIAS_K_NODES", "StepBias", "STEP_BIAS", "BIN_WIDTH", "Run", "Group", "Branch",
+           "read_job", "load_campaign", "bias_corrected", "fit_step_bias", "fit_branch",
+           "ensemble_record", "groups_from_record", "ENSEMBLE_FORMAT"]
 
-#: relative step bias of the pressure, −k·c_eff (docs/bd.md), and its uncertainty
-BIAS_K = 1.6
-BIAS_K_ERR = 0.1
+#: the step-bias coefficient k of the pressure (relative bias −k·c_eff, module docstring) of
+#: the S = 0.1 mixture, measured: (φ, k, standard error), each :func:`fit_step_bias` of runs
+#: at several steps from one state. 0.50: benchmarks/results/bd_poly_pressure.json (N = 500,
+#: τ = 8 at each of Δτ = 1e-4 … 1e-3); 0.52–0.56: benchmarks/results/bd_dense_eos/ (N = 1000,
+#: τ = 40 at each of Δτ = 5e-5 … 5e-4, 50 τ equilibrated); 0.58, 0.61:
+#: benchmarks/results/bd_jamming_step_bias.json (N = 500, compressed states, τ = 2 at
+#: c = 0.025 – 0.1). ``tests/closures/test_ensemble.py`` refits them from those files.
+BIAS_K_NODES: tuple[tuple[float, float, float], ...] = (
+    (0.50, 1.3170, 0.1458),
+    (0.52, 1.3559, 0.0578),
+    (0.54, 1.5235, 0.0712),
+    (0.56, 1.4639, 0.1024),
+    (0.5802, 1.8414, 0.1126),
+    (0.6101, 1.9563, 0.1412),
+)
 #: φ bin width of the trajectories
 BIN_WIDTH = 0.005
 #: centre of the polynomial P(φ) of the smoothing form
@@ -92,11 +114,61 @@ ENSEMBLE_FORMAT = "bd-jamming-ensemble/1"
 MAX_JOB_BYTES = 32 * 1024 * 1024
 
 
-def bias_corrected(z: np.ndarray, dt: np.ndarray, k: float = BIAS_K) -> np.ndarray:
-    """Z/(1 − k·c_eff), c_eff = √Δτ·Z/6: the step-size bias removed (module docstring)."""
+@dataclass(frozen=True)
+class StepBias:
+    """k(φ) of the step bias: the measured nodes (:data:`BIAS_K_NODES`), linear in φ between
+    them and held beyond, shifted by ``shift`` node errors (±1: the bounds the closures carry
+    as the bias systematic)."""
+
+    shift: float = 0.0
+
+    def k(self, phi: np.ndarray | float) -> np.ndarray:
+        x, k, e = (np.array(c, float) for c in zip(*BIAS_K_NODES))
+        phi = np.asarray(phi, float)
+        return np.interp(phi, x, k) + self.shift * np.interp(phi, x, e)
+
+    def record(self) -> dict[str, Any]:
+        return {"shift_sigma": self.shift, "nodes_phi_k_err": [list(n) for n in BIAS_K_NODES],
+                "rule": "Z/(1 - k(phi) c_eff), c_eff = sqrt(dt) Z/6, k linear in phi between "
+                        "the nodes, held beyond (closures.ensemble)"}
+
+
+#: the central step-bias model
+STEP_BIAS = StepBias()
+
+
+def fit_step_bias(dt: Sequence[float], z: Sequence[float],
+                  z_err: Sequence[float]) -> dict[str, float]:
+    """k and the Δτ → 0 pressure of one state from runs at several steps: the weighted line
+    1/Z_raw = 1/Z₀ + (k/6)√Δτ (the correction of :func:`bias_corrected` solved for Z₀; weights
+    from the runs' errors, σ(1/Z) = σ_Z/Z²).
+
+    Returns ``z0``, ``z0_err``, ``k``, ``k_err`` (from the fit's covariance) and ``chi2``,
+    ``dof``; :class:`ClosureInputError` for fewer than 3 steps or a non-positive Z or error."""
+    x = np.sqrt(np.asarray(dt, float))
+    z = np.asarray(z, float)
+    e = np.asarray(z_err, float)
+    if x.size < 3 or z.shape != x.shape or e.shape != x.shape:
+        raise ClosureInputError(f"fit_step_bias needs the same number (>= 3) of steps, "
+                                f"pressures and errors; got {x.size}, {z.size}, {e.size}")
+    if not (np.all(z > 0) and np.all(e > 0) and np.all(x > 0)):
+        raise ClosureInputError("fit_step_bias: every step, pressure and error must be > 0")
+    y, s = 1.0 / z, e / z ** 2
+    a = np.column_stack([np.ones_like(x), x]) / s[:, None]
+    coef, *_ = np.linalg.lstsq(a, y / s, rcond=None)
+    cov = np.linalg.inv(a.T @ a)
+    chi2 = float(np.sum((a @ coef - y / s) ** 2))
+    return {"z0": float(1.0 / coef[0]), "z0_err": float(np.sqrt(cov[0, 0]) / coef[0] ** 2),
+            "k": float(6.0 * coef[1]), "k_err": float(6.0 * np.sqrt(cov[1, 1])),
+            "chi2": chi2, "dof": int(x.size - 2)}
+
+
+def bias_corrected(z: np.ndarray, dt: np.ndarray, k: np.ndarray | float) -> np.ndarray:
+    """Z/(1 − k·c_eff), c_eff = √Δτ·Z/6: the step-size bias removed (module docstring); ``k``
+    a number or one per Z (:meth:`StepBias.k` at the bins' φ)."""
     z = np.asarray(z, float)
     c = np.sqrt(np.asarray(dt, float)) * z / 6.0
-    return z / (1.0 - k * c)
+    return z / (1.0 - np.asarray(k, float) * c)
 
 
 @dataclass
@@ -147,18 +219,18 @@ class Group:
         """Pe on the volume-equivalent radius, Pe·⟨b³⟩/⟨b⟩³ (module docstring)."""
         return self.pe * self.b3_ratio
 
-    def points(self, k: float = BIAS_K) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def points(self, bias: StepBias = STEP_BIAS) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every realisation's bins: (φ, corrected Z, realisation index)."""
         phi = np.concatenate([r.phi for r in self.runs])
-        z = np.concatenate([bias_corrected(r.pressure, r.dt, k) for r in self.runs])
+        z = np.concatenate([bias_corrected(r.pressure, r.dt, bias.k(r.phi)) for r in self.runs])
         idx = np.concatenate([np.full(r.phi.size, i) for i, r in enumerate(self.runs)])
         return phi, z, idx
 
-    def bins(self, k: float = BIAS_K, min_runs: int = 2) -> dict[str, np.ndarray]:
+    def bins(self, bias: StepBias = STEP_BIAS, min_runs: int = 2) -> dict[str, np.ndarray]:
         """Merged bins (at least ``min_runs`` realisations): mean φ, mean corrected Z, its
         standard error over realisations, the pooled relative scatter of one realisation
         (five neighbouring bins), the number of realisations and the mean c_eff."""
-        phi, z, idx = self.points(k)
+        phi, z, idx = self.points(bias)
         cut = np.floor(phi / BIN_WIDTH + 1e-9).astype(int)
         out: dict[str, list] = {n: [] for n in ("bin", "phi", "z", "sem", "rel_sd", "runs",
                                                 "c_eff")}
@@ -310,8 +382,7 @@ def load_campaign(paths: Iterable[str | Path]) -> list[Group]:
 def ensemble_record(groups: Sequence[Group]) -> dict[str, Any]:
     """The merged ensemble as JSON (what the builder reads; closures/data)."""
     return {"format": ENSEMBLE_FORMAT,
-            "bias": {"k": BIAS_K, "k_err": BIAS_K_ERR,
-                     "rule": "Z/(1 - k c_eff), c_eff = sqrt(dt) Z/6 (docs/bd.md)"},
+            "bias": STEP_BIAS.record(),
             "radius_convention": "volume-equivalent radius <b^3>^(1/3): Pe_closure = "
                                  "Pe <b^3>/<b>^3 (closures.ensemble)",
             "groups": [{"polydispersity": g.polydispersity, "pe": g.pe, "n": g.n,
@@ -349,7 +420,7 @@ class Branch:
     """Z(φ) of one rate: the fitted form, its covariance and the jackknife."""
 
     group: Group
-    k: float
+    bias: StepBias
     params: np.ndarray
     cov: np.ndarray
     jack: np.ndarray          # (n_runs, n_params) leave-one-realisation-out parameters
@@ -391,7 +462,8 @@ class Branch:
         return z, np.sqrt(np.maximum(var_fit, var_jack))
 
     def record(self) -> dict[str, Any]:
-        return {"group": self.group.label, "bias_k": self.k, "phi_J": self.phi_jam,
+        return {"group": self.group.label, "bias_shift_sigma": self.bias.shift,
+                "phi_J": self.phi_jam,
                 "phi_J_err": self.phi_jam_err,
                 "P_coefficients": self.params[1:].tolist(), "P_centre": PHI_REF,
                 "chi2": self.chi2, "dof": self.dof, "phi_range": [self.phi_lo, self.phi_hi],
@@ -406,14 +478,14 @@ def _fit(phi, z, sig, start):
     return sol
 
 
-def fit_branch(group: Group, k: float = BIAS_K, phi_lo: float = 0.40) -> Branch:
+def fit_branch(group: Group, bias: StepBias = STEP_BIAS, phi_lo: float = 0.40) -> Branch:
     """The smooth form of one rate fitted to its realisations' corrected bins at φ ≥ ``phi_lo``
     (module docstring); :class:`ClosureInputError` for fewer than 2 realisations or 8 bins."""
     if len(group.runs) < 2:
         raise ClosureInputError(f"{group.label}: at least 2 realisations are needed for the "
                                 "scatter that weights the fit")
-    bins = group.bins(k)
-    phi, z, idx = group.points(k)
+    bins = group.bins(bias)
+    phi, z, idx = group.points(bias)
     sel = phi >= phi_lo
     if np.unique(np.floor(phi[sel] / BIN_WIDTH + 1e-9)).size < 8:
         raise ClosureInputError(f"{group.label}: fewer than 8 bins above phi = {phi_lo:g}")
@@ -441,5 +513,5 @@ def fit_branch(group: Group, k: float = BIAS_K, phi_lo: float = 0.40) -> Branch:
     if not np.all(np.isfinite(sol.x)) or sol.x[0] <= phi.max():
         raise ClosureInputError(f"{group.label}: the smoothing fit failed (phi_J = "
                                 f"{sol.x[0]:.4g} not beyond the data)")
-    return Branch(group, k, sol.x, cov, np.asarray(jack).reshape(-1, start.size), chi2, dof,
+    return Branch(group, bias, sol.x, cov, np.asarray(jack).reshape(-1, start.size), chi2, dof,
                   float(phi.min()), float(phi.max()))

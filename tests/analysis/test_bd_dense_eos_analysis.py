@@ -15,15 +15,15 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 import bd_dense_eos_analysis as dea  # noqa: E402
 
-from closures.ensemble import BIAS_K, Group, Run, bias_corrected  # noqa: E402
+from closures.ensemble import STEP_BIAS, Group, Run, StepBias, bias_corrected  # noqa: E402
 
 DT = 2e-4
 MOMENTS = {"b1": 1.0, "b2": 1.0025, "b3": 1.0075}
 
 
-def _raw(z_true, dt=DT, k=BIAS_K):
-    """The raw (biased) Z whose correction z/(1 − k√Δτ z/6) is z_true."""
-    return z_true / (1.0 + k * math.sqrt(dt) * z_true / 6.0)
+def _raw(z_true, phi, dt=DT):
+    """The raw (biased) Z whose correction z/(1 − k(φ)√Δτ z/6) is z_true."""
+    return z_true / (1.0 + STEP_BIAS.k(phi) * math.sqrt(dt) * z_true / 6.0)
 
 
 def _group(pe, slope=100.0, offset=15.0, runs=2):
@@ -31,36 +31,42 @@ def _group(pe, slope=100.0, offset=15.0, runs=2):
     phi = np.arange(0.5025, 0.57, 0.005)  # one point per bin per run, as a job has
     for i in range(runs):
         z = offset + slope * (phi - 0.54) + 0.01 * (i - 0.5)  # the two runs ±0.005 apart
-        g.runs.append(Run(f"job{i}", 0, phi, _raw(z), np.full(phi.size, DT)))
+        g.runs.append(Run(f"job{i}", 0, phi, _raw(z, phi), np.full(phi.size, DT)))
     return g
 
 
-def _point(phi=0.54, z_at=15.2, bmcsl=15.0, dts=(5e-5, 1e-4, 2e-4, 5e-4)):
+Z0, K = 15.3, 1.4
+
+
+def _point(phi=0.54, bmcsl=15.0, dts=(5e-5, 1e-4, 2e-4, 5e-4)):
+    """Runs that follow the step bias of k = K exactly from Z0 (errors 0.02)."""
     return {"polydispersity": 0.1, "phi": phi, "n": 1000, "tau": 40.0, "_file": "p.json",
             "pressure_bmcsl": bmcsl, "crystallised": False,
-            "rows": [{"dt": dt, "pressure": z_at if dt == DT else z_at + 1.0,
+            "rows": [{"dt": dt, "pressure": Z0 / (1 + Z0 * K * math.sqrt(dt) / 6),
                       "pressure_err": 0.02} for dt in dts],
-            "extrapolated": {"pi0_dt0": 15.3, "pi0_dt0_err": 0.05},
             "equilibration": {"tau": 50.0, "equilibrated": True, "pressure_first_half": 16.1,
                               "pressure_second_half": 16.0, "pressure_half_err": 0.05}}
 
 
-def test_equilibrium_row_corrects_the_thesis_step_and_compares_with_bmcsl():
+def test_equilibrium_row_fits_k_corrects_the_thesis_step_and_compares_with_bmcsl():
     r = dea.equilibrium_row(_point())
-    zc = float(bias_corrected(15.2, DT))
+    # the step series gives back the state's Z0 and k
+    assert r["dt0"]["z"] == pytest.approx(Z0, rel=1e-10)
+    assert r["dt0"]["k_fit"] == pytest.approx(K, rel=1e-8)
+    assert r["dt0"]["dev_pct"] == pytest.approx(2.0, rel=1e-8)
+    # at 2e-4 the shipped k(φ) corrects the run, with its ± σ_k systematic
+    z = Z0 / (1 + Z0 * K * math.sqrt(DT) / 6)
+    zc = float(bias_corrected(z, DT, STEP_BIAS.k(0.54)))
     assert r["at_2e-4"]["z"] == pytest.approx(zc, rel=1e-12)
     assert r["at_2e-4"]["dev_pct"] == pytest.approx(100 * (zc / 15.0 - 1), rel=1e-12)
-    # the error: the run's (scaled by the correction) and the k = 1.6 ± 0.1 systematic
-    k_sys = 0.5 * (float(bias_corrected(15.2, DT, BIAS_K + 0.1))
-                   - float(bias_corrected(15.2, DT, BIAS_K - 0.1)))
-    assert r["at_2e-4"]["err"] == pytest.approx(math.hypot(0.02 * zc / 15.2, k_sys), rel=1e-12)
-    assert r["dt0"]["dev_pct"] == pytest.approx(2.0, rel=1e-12)
-    assert r["dt0"]["sigma"] == pytest.approx(6.0, rel=1e-12)
+    k_sys = 0.5 * (float(bias_corrected(z, DT, StepBias(1.0).k(0.54)))
+                   - float(bias_corrected(z, DT, StepBias(-1.0).k(0.54))))
+    assert r["at_2e-4"]["err"] == pytest.approx(math.hypot(0.02 * zc / z, k_sys), rel=1e-12)
 
 
 def test_equilibrium_row_needs_the_thesis_step():
     with pytest.raises(ValueError, match="dt = 0.0002"):
-        dea.equilibrium_row(_point(dts=(1e-4, 5e-4)))
+        dea.equilibrium_row(_point(dts=(1e-4, 5e-4, 1e-3)))
 
 
 def test_excess_and_kappa_of_a_linear_compression():
@@ -81,7 +87,7 @@ def test_excess_and_kappa_of_a_linear_compression():
     assert 0.003 < fast["sem"] < 0.006
     assert fast["excess_over_eq_err"] == pytest.approx(
         math.hypot(fast["sem"], r["at_2e-4"]["err_stat"]), rel=1e-12)
-    assert s["provenance"]["bias_k"][0] == BIAS_K
+    assert s["provenance"]["step_bias"]["nodes_phi_k_err"]
 
 
 def test_a_phi_outside_a_rate_leaves_that_rate_out():

@@ -86,25 +86,111 @@ def test_crystallised_states_are_excluded(tmp_path):
     assert all(r.phi_jam is None for r in g.runs)  # no φ_J from a crystallised history
 
 
-def test_bias_correction_reproduces_the_step_bias_benchmark():
-    # benchmarks/bd_jamming_step_bias.py: equilibrium runs from compressed S = 0.1 states at
-    # several steps, with the benchmark's own extrapolation Π(c → 0). Z/(1 − 1.6 c_eff) of
-    # every row in the production range (c_eff ≤ 0.06) lies within 2σ of it (row ⊕ Π(0) ⊕
-    # k ± 0.1). (k was fitted to these rows, so this checks the formula as the builder
-    # applies it — √Δτ, Z of the row, the sign — not k itself.)
-    data = json.loads((ROOT / "benchmarks/results/bd_jamming_step_bias.json").read_text())
+def test_fit_step_bias_recovers_an_exact_series():
+    # runs that follow the correction exactly, Z = Z0/(1 + Z0 k sqrt(dt)/6): the fit gives Z0
+    # and k to rounding, chi2 = 0, and a corrected row is Z0 again
+    dt = np.array([5e-5, 1e-4, 2e-4, 5e-4])
+    z0, k = 14.6, 1.35
+    z = z0 / (1 + z0 * k * np.sqrt(dt) / 6)
+    f = en.fit_step_bias(dt, z, 0.01 * z)
+    assert f["z0"] == pytest.approx(z0, rel=1e-10) and f["k"] == pytest.approx(k, rel=1e-9)
+    assert f["chi2"] < 1e-16 and f["dof"] == 2 and f["k_err"] > 0
+    np.testing.assert_allclose(en.bias_corrected(z, dt, k), z0, rtol=1e-12)
+    with pytest.raises(ClosureInputError, match=">= 3"):
+        en.fit_step_bias(dt[:2], z[:2], z[:2])
+    with pytest.raises(ClosureInputError, match="> 0"):
+        en.fit_step_bias(dt, -z, z)
+
+
+def _step_series():
+    """(φ, dt, Z, error) of every committed S = 0.1 step series, by source."""
+    out = []
+    for p in json.loads((ROOT / "benchmarks/results/bd_poly_pressure.json").read_text())[
+            "points"]:
+        if p["polydispersity"] == 0.1 and p["phi"] == 0.5:
+            out.append(("bd_poly_pressure", p["phi"], p["rows"]))
+    for f in sorted((ROOT / "benchmarks/results/bd_dense_eos").glob("*.json")):
+        for p in json.loads(f.read_text())["points"]:
+            out.append((f.name, p["phi"], p["rows"]))
+    for p in json.loads((ROOT / "benchmarks/results/bd_jamming_step_bias.json").read_text())[
+            "points"]:
+        out.append(("bd_jamming_step_bias", p["phi"], p["rows"]))
+    return out
+
+
+def test_step_bias_nodes_are_the_committed_step_series():
+    # BIAS_K_NODES are fit_step_bias of the committed series, to the printed digits
+    series = _step_series()
+    assert len(series) == len(en.BIAS_K_NODES)
+    for (src, phi, rows), (x, k, e) in zip(sorted(series, key=lambda s: s[1]),
+                                           en.BIAS_K_NODES):
+        f = en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"])
+                                    for r in rows)))
+        assert x == pytest.approx(phi, abs=5e-3), src
+        assert k == pytest.approx(f["k"], abs=6e-4) and e == pytest.approx(f["k_err"],
+                                                                           abs=6e-4), src
+
+
+def test_bias_correction_reproduces_the_step_series():
+    # every run of the committed step series in the production range (c_eff <= 0.06),
+    # corrected with the shipped k(phi) as the builder applies it (its own dt and Z, the sign),
+    # lies within 2 sigma of its series' dt -> 0 pressure (row ⊕ Z0 ⊕ the k(phi) systematic).
+    # Since k was fitted to these rows, this checks the interpolation and the formula, not k.
     n = 0
-    for p in data["points"]:
-        for r in p["rows"]:
+    for src, phi, rows in _step_series():
+        f = en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"])
+                                    for r in rows)))
+        for r in rows:
             c = np.sqrt(r["dt"]) * r["pressure"] / 6
             if c > 0.06:
                 continue
-            z0 = float(en.bias_corrected(r["pressure"], r["dt"]))
-            sig = np.sqrt((r["pressure_err"] / (1 - 1.6 * c)) ** 2 + p["pressure_c0_err"] ** 2
-                          + (z0 * 0.1 * c) ** 2)
-            assert abs(z0 - p["pressure_c0"]) <= 2 * sig, (p["phi"], r)
+            k = en.STEP_BIAS.k(phi)
+            z0 = float(en.bias_corrected(r["pressure"], r["dt"], k))
+            dk = float(en.StepBias(1.0).k(phi) - k)
+            sig = np.sqrt((r["pressure_err"] / (1 - k * c)) ** 2 + f["z0_err"] ** 2
+                          + (z0 * dk * c) ** 2)
+            assert abs(z0 - f["z0"]) <= 2 * sig, (src, phi, r)
             n += 1
-    assert n >= 4
+    assert n >= 12
+
+
+def test_equation_of_state_nodes_are_the_committed_equilibrium_runs():
+    # EOS_CORRECTION_NODES: Z0/Z_BMCSL - 1 of fit_step_bias over each committed dense
+    # equilibrium series (bd_dense_eos), to the printed digits; the φ = 0.5 series of
+    # bd_poly_pressure, below φ0 where δ = 0, agrees with BMCSL within its error
+    series = [s for s in _step_series() if s[0].startswith("eos_")]
+    (p5,) = [s for s in _step_series() if s[0] == "bd_poly_pressure"]
+    f5 = en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"]) for r in p5[2])))
+    assert abs(f5["z0"] - m.bmcsl_pressure(0.5, 0.1)) < f5["z0_err"]
+    nodes = ck.EOS_CORRECTION_NODES[0.1]
+    assert len(series) == len(nodes)
+    for (src, phi, rows), (x, d, e) in zip(sorted(series, key=lambda s: s[1]), nodes):
+        f = en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"])
+                                    for r in rows)))
+        pb = float(m.bmcsl_pressure(phi, 0.1))
+        assert x == pytest.approx(phi, abs=1e-9), src
+        assert d == pytest.approx(f["z0"] / pb - 1, abs=6e-5), src
+        assert e == pytest.approx(f["z0_err"] / pb, abs=6e-5), src
+
+
+def test_equation_of_state_correction_is_smooth_and_fits_its_nodes():
+    eq = ck.EquationOfState(0.1, "uniform")
+    fit = eq.fit()
+    # every node within 2σ of the fitted form (measured: 1.4σ at most, χ² 3.8 for 2 dof)
+    for x, d, e in ck.EOS_CORRECTION_NODES[0.1]:
+        assert abs(float(eq.correction(x)[0]) - d) < 2.0 * e, (x, d)
+    assert fit["chi2"] / fit["dof"] < 3.0
+    assert fit["a"] > 2.5 * fit["a_err"]  # the departure from BMCSL is resolved
+    # Z and its slope continuous at φ0 = 0.50 (the macro model's diffusive flux uses dΠ/dφ):
+    # one-sided slopes of Z/Z_BMCSL - 1 at φ0 vanish to O(h)
+    h = 1e-4
+    x0 = ck.EOS_CORRECTION_PHI0
+    rel = lambda p: float(eq(np.array([p]))[0][0] / m.bmcsl_pressure(p, 0.1) - 1)  # noqa: E731
+    assert rel(x0) == 0.0 and abs(rel(x0 + h) / h) < 10 * h * fit["a"]
+    # BMCSL itself where nothing was measured: other S, and below φ0
+    np.testing.assert_array_equal(ck.EquationOfState(0.0, "uniform")(np.array([0.55]))[0],
+                                  m.bmcsl_pressure(np.array([0.55]), 0.0))
+    assert float(eq(np.array([0.45]))[1][0]) == 0.0
 
 
 def test_smooth_form_describes_the_fixture():
@@ -118,8 +204,8 @@ def test_smooth_form_describes_the_fixture():
     bins = g.bins()
     rel = np.interp(np.floor(phi / en.BIN_WIDTH + 1e-9), bins["bin"], bins["rel_sd_pooled"])
     assert np.max(np.abs(z - zf) / (rel * z)) < 4.0
-    # the bias bounds move the form by about 0.1 c_eff, in the right direction
-    lo, hi = en.fit_branch(g, en.BIAS_K - en.BIAS_K_ERR), en.fit_branch(g, en.BIAS_K + 0.1)
+    # the bias bounds (k(φ) ± σ_k) move the form in the right direction
+    lo, hi = en.fit_branch(g, en.StepBias(-1.0)), en.fit_branch(g, en.StepBias(1.0))
     assert np.all(hi(np.array([0.5, 0.6]))[0] > lo(np.array([0.5, 0.6]))[0])
 
 
@@ -154,16 +240,17 @@ def _z_true(phi, phi_j):
 
 
 def _synthetic_job(path, pe, phi_j, seed, runs=4, end=None):
-    """A compress output whose realisations follow Z_true(φ) (raw, with the step bias put
-    back: Z_raw = Z/(1 + 1.6√Δτ Z/6)) with 0.4 % scatter per bin."""
+    """A compress output whose realisations follow Z_true(φ) (raw, with the step bias of the
+    shipped k(φ) put back: Z_raw = Z/(1 + k√Δτ Z/6); the adaptive step of the campaign,
+    Δτ = min(2e-4, (6c/Z)²), c = 0.05) with 0.4 % scatter per bin."""
     rng = np.random.default_rng(seed)
     end = end or phi_j - 0.02
     phi = np.arange(0.4025, end, 0.005)
-    dt = np.full(phi.size, 2e-4)
+    dt = np.minimum(2e-4, (0.3 / _z_true(phi, phi_j)) ** 2)
     traj = []
     for k in range(runs):
         z = _z_true(phi, phi_j) * (1 + 0.004 * rng.standard_normal(phi.size))
-        raw = z / (1 + 1.6 * np.sqrt(dt) * z / 6)
+        raw = z / (1 + en.STEP_BIAS.k(phi) * np.sqrt(dt) * z / 6)
         traj.append({"run": k, "phi": phi.tolist(), "pressure": raw.tolist(),
                      "dt": dt.tolist()})
     path.write_text(json.dumps({
@@ -190,9 +277,11 @@ def test_synthetic_quasi_static_pressure_is_the_slowest_branch(synthetic):
     truth = _z_true(phi, 0.655)
     assert np.all(np.abs(v - truth) <= 3 * e)
     assert np.all(e / v < 0.02)
-    # below φ_a it is the mixture EOS exactly
-    low = np.array([0.3, 0.45, pi0.phi_a])
-    np.testing.assert_array_equal(pi0(low)[0], m.bmcsl_pressure(low, 0.1))
+    # below φ_a it is the equilibrium fluid exactly: BMCSL up to 0.5, then the measured
+    # correction (ck.EquationOfState)
+    low = np.array([0.3, 0.45, 0.5, 0.53, pi0.phi_a])
+    np.testing.assert_array_equal(pi0(low)[0], ck.EquationOfState(0.1, "uniform")(low)[0])
+    np.testing.assert_array_equal(pi0(low[:3])[0], m.bmcsl_pressure(low[:3], 0.1))
 
 
 def test_synthetic_kappa_is_the_known_excess(synthetic):
@@ -289,7 +378,7 @@ def test_shipped_tables_reproduce_the_slowest_rate_below_the_glass():
     # Below the glass (φ ≤ φ_a) Π₀ is the BMCSL mixture EOS and the slowest compression's
     # pressure is Π₀ + (4/3)κ|Pe_v|/φ (thesis eq. 6.7). From φ_c + 0.02 to φ_a the table's
     # κ there comes from these data: every bin within 2σ of the sum (σ = the realisations'
-    # pooled scatter / √n ⊕ the bias systematic 0.1·c_eff·Z ⊕ the table's κ error term),
+    # pooled scatter / √n ⊕ the bias systematic σ_k(φ)·c_eff·Z ⊕ the table's κ error term),
     # with the excess itself resolved (> 2σ). Below φ_c the table keeps the fluid join
     # (Table 5.6, the project's BD, Table 6.3), whose excess the data put lower; the RMS
     # relative difference at 0.45 – 0.50 is recorded as the prior's systematic (prior_rel).
@@ -311,8 +400,9 @@ def test_shipped_tables_reproduce_the_slowest_rate_below_the_glass():
         pe = grp.pe_closure
         k, ke = c.evaluate("bulk_viscosity", phi, np.full(phi.size, pe))
         excess = 4.0 / 3.0 * k * abs(pe) / phi
+        dk = en.StepBias(1.0).k(phi) - en.STEP_BIAS.k(phi)
         sig = np.sqrt((b["rel_sd_pooled"][sel] * z) ** 2 / b["runs"][sel]
-                      + (0.1 * b["c_eff"][sel] * z) ** 2 + (4.0 / 3.0 * ke * abs(pe) / phi) ** 2)
+                      + (dk * b["c_eff"][sel] * z) ** 2 + (4.0 / 3.0 * ke * abs(pe) / phi) ** 2)
         dev = (z - m.bmcsl_pressure(phi, 0.1) - excess) / sig
         assert np.max(np.abs(dev)) < 2.0, (pe, dev)
         resolved.append(bool(np.all(excess > 2.0 * sig)))
