@@ -75,11 +75,11 @@ PHI_A, PHI_B = 0.56, 0.58
 #: width of the ramp in which the campaign's data enter the κ anchors
 DATA_RAMP = 0.02
 #: realisations the Π₀ rate needs at the least (its glass EOS is every rate's reference):
-#: two N = 500 realisations at Pe = −1e-4 sit 0.4–1.7 % above the BMCSL EOS plus their
-#: viscous excess below the glass (up to 3.3σ of their own scatter, which one degree of
-#: freedom per bin underestimates),
-#: where twelve N = 1000 ones at −1e-3 are within 0.5 % — not a size effect: four N = 500
-#: realisations at −1e-3 agree with the N = 1000 ones there within 0.7 %
+#: with two, the N = 500 realisations at Pe = −1e-4 looked 0.4–1.7 % off the equation of
+#: state below the glass (up to 3.3σ of their own scatter, which one degree of freedom per bin
+#: underestimates); the offset turned out to be the constant step-bias k and BMCSL, both since
+#: measured (closures.ensemble.StepBias, EquationOfState), but two realisations are too few
+#: to tell such a systematic from scatter
 MIN_PI0_RUNS = 4
 #: the equilibrium EOS of the S = 0.1 mixture (uniform diameters) measured by the project's BD
 #: where the dense fluid leaves BMCSL: (φ, Z₀/Z_BMCSL − 1, standard error), Z₀ the Δτ → 0
@@ -111,7 +111,8 @@ class EquationOfState:
     1 + δ(φ), δ = a·(φ − φ₀)², φ₀ = 0.50, fitted (weighted least squares; the error of a
     scaled by the Birge ratio when χ²/dof > 1) to the project's equilibrium BD where it is
     measured (:data:`EOS_CORRECTION_NODES`, S = 0.1); δ = 0 below φ₀ and for other S (BMCSL
-    as printed). Z and dZ/dφ are continuous at φ₀. Beyond the last node (0.56) the form is
+    as printed). Z and dZ/dφ are continuous at φ₀. Its error is at least the nodes' own
+    (:meth:`correction`). Beyond the last node (0.56) the form is
     continued into the glass blend (:data:`PHI_A` … :data:`PHI_B`), where its weight falls
     to zero.
 
@@ -146,10 +147,17 @@ class EquationOfState:
         return {"a": a, "a_err": a_err, "chi2": chi2, "dof": dof}
 
     def correction(self, phi: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
-        """(δ(φ), its standard error)."""
+        """(δ(φ), its standard error): the larger of the fit's and the nodes' own errors
+        interpolated linearly in φ (0 at φ₀, held beyond the last node) — the form pins δ
+        to 0 at φ₀, so near φ₀ its own error would be smaller than what was measured."""
         f = self.fit()
-        x = np.maximum(np.asarray(phi, float) - EOS_CORRECTION_PHI0, 0.0) ** EOS_CORRECTION_POWER
-        return f["a"] * x, f["a_err"] * x
+        phi = np.asarray(phi, float)
+        x = np.maximum(phi - EOS_CORRECTION_PHI0, 0.0) ** EOS_CORRECTION_POWER
+        if not self.nodes:
+            return f["a"] * x, f["a_err"] * x
+        nx = [EOS_CORRECTION_PHI0] + [n[0] for n in self.nodes]
+        ne = [0.0] + [n[2] for n in self.nodes]
+        return f["a"] * x, np.maximum(f["a_err"] * x, np.interp(phi, nx, ne))
 
     def __call__(self, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(Z, standard error) of the equilibrium fluid."""

@@ -27,7 +27,8 @@ fluid (φ = 0.50–0.56, step series Δτ = 5e-5 … 1e-3 of ``benchmarks/bd_pol
 the φ = 0.52–0.56 ones the ``bd_dense_eos`` campaign's) and
 1.84–1.96 in the compressed glass (φ = 0.58, 0.61, the adaptive-step series of
 ``benchmarks/bd_jamming_step_bias.py``, refitted in this convention), linear in φ between the
-nodes and held beyond them. (The constant k = 1.6 used before this measurement — the glass
+nodes and held beyond them; measured for S = 0.1 and applied to the equal-sphere (S = 0) runs
+too, where no step series exists. (The constant k = 1.6 used before this measurement — the glass
 series fitted as Z₀(1 − k c) with c from Z₀, which differs from this convention at second
 order — over-corrected the dense fluid by 0.1–0.3·c_eff, up to 1 % of Z at φ 0.52, and
 under-corrected the glass by ≈ 0.3·c_eff ≈ 1.5 %; with BMCSL ≈ 1 % low at φ 0.54–0.56

@@ -176,7 +176,7 @@ def trajectory_table(done: dict, runs: int) -> list[dict]:
     """Π(φ) over realisations in φ bins: per bin the mean over realisations of each one's
     time-weighted mean pressure, its standard error (None with one realisation), the mean
     φ and step, how many realisations reached the bin, c_eff = √Δτ·Z/6, the measure of
-    the step-size bias (relative bias ≈ −1.6 c_eff, docs/bd.md), and the mean number of
+    the step-size bias (relative bias ≈ −k c_eff, k = 1.3–2, docs/bd.md), and the mean number of
     overlap-resolution passes per step."""
     per: dict[float, list] = {}
     for r in range(runs):

@@ -162,16 +162,20 @@ def test_hi_table_backing():
 
 def test_one_dimensional_defaults():
     c = default_closures()
-    # Π₀: the mixture EOS while the blend weight w < 1/2, the slowest BD compression to its
-    # last bin, its fitted form beyond (closures.cake.QuasiStaticPressure); the numbers from
-    # the table's own record, not from the map
+    # Π₀: the mixture EOS, corrected by the project's equilibrium BD from midway between its
+    # first two nodes (closures.cake.EquationOfState), while the blend weight w < 1/2; the
+    # slowest BD compression to its last bin, its fitted form beyond
+    # (closures.cake.QuasiStaticPressure); the numbers from the table's own record, not from
+    # the map
     rec = ClosureTable.read(DATA_DIR / "default_osmotic_pressure.h5").provenance["quasi_static"]
     mid = 0.5 * (rec["phi_a"] + rec["phi_b"])
-    phis = [0.0, 0.3, mid - 1e-3, mid + 1e-3, rec["phi_end"] - 1e-3, rec["phi_end"] + 1e-3,
-            c.phi_max * (1 - 1e-9)]
+    nodes = rec["eos"]["nodes_phi_delta_err"]
+    sim_from = 0.5 * (nodes[0][0] + nodes[1][0])
+    phis = [0.0, 0.3, sim_from - 1e-3, sim_from + 1e-3, mid - 1e-3, mid + 1e-3,
+            rec["phi_end"] - 1e-3, rec["phi_end"] + 1e-3, c.phi_max * (1 - 1e-9)]
     assert list(c.backed_by("osmotic_pressure", phis)) == [
-        "analytic", "analytic", "analytic", "simulation", "simulation", "extrapolation",
-        "extrapolation"]
+        "analytic", "analytic", "analytic", "simulation", "simulation", "simulation",
+        "simulation", "extrapolation", "extrapolation"]
     # η_p: Table 5.12 to 0.55, the scaled continuation above (no campaign measures shear)
     assert list(c.backed_by("shear_viscosity", [0.01, 0.05, 0.3, 0.55, 0.551, 0.64])) == [
         "analytic", "thesis-table", "thesis-table", "thesis-table", "extrapolation",

@@ -347,23 +347,33 @@ def test_a_slowest_rate_with_few_realisations_does_not_define_pi0(tmp_path, join
         ck.build_cake(en.load_campaign([only]), 0.1, join)
 
 
-def test_the_shipped_cake_leaves_out_the_few_realisation_slowest_rate():
-    """The measurement behind ck.MIN_PI0_RUNS, on the committed campaign: the N = 500
-    realisations at Pe = −1e-4 (two, then three) lie above the BMCSL EOS at every bin from
-    φ_c + 0.02 to φ_a (mean +1.3 %), where the twelve N = 1000 ones at −1e-3 (excess
-    included) are within 0.5 % (the shipped-table check below holds them to 2σ); the
-    shipped Π₀ comes from the latter. When more −1e-4 realisations land this test says to
-    revisit the rule."""
+def test_the_slowest_rate_offset_was_the_step_bias_and_the_equation_of_state():
+    """The measurement behind k(φ) and :class:`ck.EquationOfState`, on the committed campaign:
+    below the glass (0.52 – 0.56) the N = 500 realisations at Pe = −1e-4, corrected with the
+    former constant k = 1.6, sit +1.3 % above BMCSL (every bin +0.7 … +1.8 %; their viscous
+    excess, (4/3)κ|Pe|/φ, is ≈ 0.1 %). With the measured k(φ) and against the measured
+    equilibrium fluid they agree: every bin within 3σ (σ = the realisations' scatter / √n ⊕
+    the k systematic ⊕ the EOS error; one bin of eight at 2.4σ with three realisations) and
+    the mean offset within ±0.3 %."""
     groups, _ = bc.read_ensemble()
-    rec = _pi0_record()
-    slowest = [g for g in groups if g.polydispersity == 0.1 and abs(g.pe + 1e-4) < 1e-9]
-    if not slowest or len(slowest[0].runs) >= ck.MIN_PI0_RUNS:
-        pytest.skip("the Pe = -1e-4 group has enough realisations now: revisit MIN_PI0_RUNS")
-    b = slowest[0].bins()
-    sel = (b["phi"] >= ck.PHI_C + ck.DATA_RAMP) & (b["phi"] <= rec["quasi_static"]["phi_a"])
-    rel = b["z"][sel] / m.bmcsl_pressure(b["phi"][sel], 0.1) - 1
-    assert sel.sum() >= 6 and np.all(rel > 0) and 0.005 < rel.mean() < 0.02
-    assert "Pe = -0.001, N = 1000" in json.dumps(rec["quasi_static"])
+    (g,) = [g for g in groups if g.polydispersity == 0.1 and abs(g.pe + 1e-4) < 1e-9]
+    b = g.bins()
+    sel = (b["phi"] >= 0.52) & (b["phi"] <= ck.PHI_A)
+    assert sel.sum() >= 6
+    phi, z = b["phi"][sel], b["z"][sel]
+    ze, ee = ck.EquationOfState(0.1, "uniform")(phi)
+    dk = en.StepBias(1.0).k(phi) - en.STEP_BIAS.k(phi)
+    sig = np.sqrt((b["rel_sd_pooled"][sel] * z) ** 2 / b["runs"][sel]
+                  + (dk * b["c_eff"][sel] * z) ** 2 + ee ** 2)
+    assert np.all(np.abs(z - ze) < 3 * sig), (z - ze) / sig
+    assert abs(np.mean(z / ze - 1)) < 0.003
+    # the former treatment, bin by bin from the same realisations
+    x = np.concatenate([r.phi for r in g.runs])
+    zo = np.concatenate([en.bias_corrected(r.pressure, r.dt, 1.6) for r in g.runs])
+    cut = np.floor(x / en.BIN_WIDTH + 1e-9)
+    old = [zo[cut == c].mean() / float(m.bmcsl_pressure(x[cut == c].mean(), 0.1)) - 1
+           for c in np.unique(cut) if 0.52 <= x[cut == c].mean() <= ck.PHI_A]
+    assert np.all(np.array(old) > 0.005) and np.mean(old) > 0.01
 
 
 # --------------------------------------------------------------------------------------------
@@ -375,22 +385,24 @@ def _pi0_record():
 
 
 def test_shipped_tables_reproduce_the_slowest_rate_below_the_glass():
-    # Below the glass (φ ≤ φ_a) Π₀ is the BMCSL mixture EOS and the slowest compression's
+    # Below the glass (φ ≤ φ_a) Π₀ is the equilibrium fluid (ck.EquationOfState: BMCSL with
+    # the project's measured correction) and the slowest compression's
     # pressure is Π₀ + (4/3)κ|Pe_v|/φ (thesis eq. 6.7). From φ_c + 0.02 to φ_a the table's
     # κ there comes from these data: every bin within 2σ of the sum (σ = the realisations'
-    # pooled scatter / √n ⊕ the bias systematic σ_k(φ)·c_eff·Z ⊕ the table's κ error term),
+    # pooled scatter / √n ⊕ the bias systematic σ_k(φ)·c_eff·Z ⊕ the table's κ error term ⊕
+    # the EOS error),
     # with the excess itself resolved (> 2σ). Below φ_c the table keeps the fluid join
     # (Table 5.6, the project's BD, Table 6.3), whose excess the data put lower; the RMS
     # relative difference at 0.45 – 0.50 is recorded as the prior's systematic (prior_rel).
     # Every rate is held to the first; the second ("resolved") needs a rate whose excess the
-    # runs resolve: with the Pe = -1e-3 job as the slowest (2 realisations) its excess is
-    # 1.3-2.4 sigma, as the plan predicted for |Pe| <= 1e-2, so it is asked of the slowest
-    # rate that resolves it, and at least one must.
+    # runs resolve: at the two slowest (Pe = -1e-4, -1e-3) the excess below the glass is a
+    # fraction of a per cent, at most 2.4σ (as the plan predicted for |Pe| <= 1e-3), so it
+    # is asked of the three slowest, and at least one (-1e-2) must resolve it.
     groups, _ = bc.read_ensemble()
     c = default_closures()
     rec = ClosureTable.read(DATA_DIR / "default_bulk_viscosity.h5").provenance["cake"]
     resolved = []
-    for rate in rec["rates"][:2]:   # the two slowest: their excess below the glass is small
+    for rate in rec["rates"][:3]:   # the three slowest: their excess below the glass is small
         grp = next(g for g in groups if g.pe_closure == rate["pe_closure"])
         b = grp.bins()
         sel = (b["phi"] >= ck.PHI_C + ck.DATA_RAMP) & (b["phi"] <= _pi0_record()[
@@ -403,7 +415,9 @@ def test_shipped_tables_reproduce_the_slowest_rate_below_the_glass():
         dk = en.StepBias(1.0).k(phi) - en.STEP_BIAS.k(phi)
         sig = np.sqrt((b["rel_sd_pooled"][sel] * z) ** 2 / b["runs"][sel]
                       + (dk * b["c_eff"][sel] * z) ** 2 + (4.0 / 3.0 * ke * abs(pe) / phi) ** 2)
-        dev = (z - m.bmcsl_pressure(phi, 0.1) - excess) / sig
+        ze, ee = ck.EquationOfState(0.1, "uniform")(phi)
+        sig = np.hypot(sig, ee)
+        dev = (z - ze - excess) / sig
         assert np.max(np.abs(dev)) < 2.0, (pe, dev)
         resolved.append(bool(np.all(excess > 2.0 * sig)))
     assert any(resolved), resolved
