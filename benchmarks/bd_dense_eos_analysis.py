@@ -203,8 +203,9 @@ def markdown(s: dict) -> str:
 
 
 def figure(s: dict, jamming: Path, path: Path) -> None:
-    """Z/BMCSL − 1 against φ: the equilibrium runs (Δτ → 0 and 2e-4 corrected) and the slow
-    compressions' bins — the comparison the campaign is for."""
+    """Z/BMCSL − 1 against φ: the equilibrium runs (Δτ → 0 and 2e-4 corrected), the cake's
+    equilibrium fluid fitted to them, and the slow compressions' bins — the comparison the
+    campaign is for."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -229,6 +230,12 @@ def figure(s: dict, jamming: Path, path: Path) -> None:
         ax.errorbar(phi + (0.001 if key == "dt0" else 0), [r[key]["dev_pct"] for r in s["points"]],
                     [r[key]["dev_pct_err"] for r in s["points"]], fmt=mk, color="k",
                     mfc="none" if key == "dt0" else "k", ms=6, capsize=3, label=lab)
+    from closures.cake import EquationOfState
+
+    grid = np.linspace(0.49, 0.575, 80)
+    d, de = EquationOfState(POLYDISPERSITY, "uniform").correction(grid)
+    ax.plot(grid, 100 * d, "k--", lw=1, label="cake Π₀ below the glass (fit, ± error)")
+    ax.fill_between(grid, 100 * (d - de), 100 * (d + de), color="0.6", alpha=0.3, lw=0)
     ax.axhline(0, color="0.5", lw=0.8)
     ax.set_xlabel("φ")
     ax.set_ylabel("Z / Z_BMCSL − 1  (%)")
