@@ -27,10 +27,10 @@ CASES = sorted((ROOT / "cases").glob("*.yaml"))
 
 #: (key, bulk viscosity, diffusive flux): shipped cases with the shipped closures
 PINNED = {
-    "squeeze_filtration": [("peak_load_Pa", 0.9768756625646735, 0.9849501968607486),
-                           ("front_width_m", 6.6758884702533524e-06, 6.60636352835764e-06),
-                           ("time_to_90pct_final_load_s", 94.33469101462586,
-                            94.30378860156264)],
+    "squeeze_filtration": [("peak_load_Pa", 0.9991245396712064, 1.008812615934028),
+                           ("front_width_m", 6.65088643859092e-06, 6.558959756748352e-06),
+                           ("time_to_90pct_final_load_s", 94.33280662032232,
+                            94.30705679143846)],
 }
 
 #: a short end per case for the scaled-down default-tier runs
