@@ -24,7 +24,8 @@ Per φ of the equilibrium runs:
   equilibrium runs' step: both carry the same bias, corrected the same way, so the k
   systematic cancels in ΔZ (to σ_k·|Δc_eff|·Z, < 0.01 %) and is left out of its error.
   The excess implies κ/η = (3/4)φ ΔZ/|Pe_v| (thesis eq. 6.7, Pe on the volume-equivalent
-  radius as in the cake); beside it the same with BMCSL as Π₀, as the shipped cake has it.
+  radius as in the cake); beside it the same with BMCSL as Π₀, as the cake had it before this
+  campaign.
 
 The dense states are equilibrated at Δτ = 2e-4 for ``equilibration.tau`` before the runs; the
 two quarters of the equilibration after its midpoint are reported (``equilibration``) — a
@@ -186,8 +187,8 @@ def markdown(s: dict) -> str:
     lines += ["",
               "Compressions (bd_jamming, S = 0.1, bias-corrected, interpolated at φ): excess "
               "over the equilibrium Z at 2e-4 (same step, same correction) and the κ it implies, "
-              "(3/4)φ ΔZ/|Pe_v|; beside it the excess over BMCSL, the shipped cake's Π₀ "
-              "below φ 0.56.",
+              "(3/4)φ ΔZ/|Pe_v|; beside it the excess over BMCSL, the cake's Π₀ below φ 0.56 "
+              "before this campaign.",
               "",
               "| φ | Pe | N | runs | ΔZ over equilibrium | κ/η from it | ΔZ over BMCSL | "
               "κ/η over BMCSL |",

@@ -94,7 +94,7 @@ __all__ = ["BIAS_K_NODES", "StepBias", "STEP_BIAS", "BIN_WIDTH", "Run", "Group",
 #: τ = 8 at each of Δτ = 1e-4 … 1e-3); 0.52–0.56: benchmarks/results/bd_dense_eos/ (N = 1000,
 #: τ = 40 at each of Δτ = 5e-5 … 5e-4, 50 τ equilibrated); 0.58, 0.61:
 #: benchmarks/results/bd_jamming_step_bias.json (N = 500, compressed states, τ = 2 at
-#: c = 0.025 – 0.1). ``tests/closures/test_ensemble.py`` refits them from those files.
+#: c = 0.025 – 0.1). ``tests/closures/test_cake.py`` refits them from those files.
 BIAS_K_NODES: tuple[tuple[float, float, float], ...] = (
     (0.50, 1.3170, 0.1458),
     (0.52, 1.3559, 0.0578),
