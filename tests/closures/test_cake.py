@@ -102,6 +102,11 @@ def test_fit_step_bias_recovers_an_exact_series():
         en.fit_step_bias(dt, -z, z)
 
 
+def _fit_rows(rows):
+    """en.fit_step_bias of one committed series (rows of dt, pressure, pressure_err)."""
+    return en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"]) for r in rows)))
+
+
 def _step_series():
     """(φ, dt, Z, error) of every committed S = 0.1 step series, by source."""
     out = []
@@ -124,8 +129,7 @@ def test_step_bias_nodes_are_the_committed_step_series():
     assert len(series) == len(en.BIAS_K_NODES)
     for (src, phi, rows), (x, k, e) in zip(sorted(series, key=lambda s: s[1]),
                                            en.BIAS_K_NODES):
-        f = en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"])
-                                    for r in rows)))
+        f = _fit_rows(rows)
         assert x == pytest.approx(phi, abs=5e-3), src
         assert k == pytest.approx(f["k"], abs=6e-4) and e == pytest.approx(f["k_err"],
                                                                            abs=6e-4), src
@@ -138,8 +142,7 @@ def test_bias_correction_reproduces_the_step_series():
     # Since k was fitted to these rows, this checks the interpolation and the formula, not k.
     n = 0
     for src, phi, rows in _step_series():
-        f = en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"])
-                                    for r in rows)))
+        f = _fit_rows(rows)
         for r in rows:
             c = np.sqrt(r["dt"]) * r["pressure"] / 6
             if c > 0.06:
@@ -160,13 +163,12 @@ def test_equation_of_state_nodes_are_the_committed_equilibrium_runs():
     # bd_poly_pressure, below φ0 where δ = 0, agrees with BMCSL within its error
     series = [s for s in _step_series() if s[0].startswith("eos_")]
     (p5,) = [s for s in _step_series() if s[0] == "bd_poly_pressure"]
-    f5 = en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"]) for r in p5[2])))
+    f5 = _fit_rows(p5[2])
     assert abs(f5["z0"] - m.bmcsl_pressure(0.5, 0.1)) < f5["z0_err"]
     nodes = ck.EOS_CORRECTION_NODES[0.1]
     assert len(series) == len(nodes)
     for (src, phi, rows), (x, d, e) in zip(sorted(series, key=lambda s: s[1]), nodes):
-        f = en.fit_step_bias(*zip(*((r["dt"], r["pressure"], r["pressure_err"])
-                                    for r in rows)))
+        f = _fit_rows(rows)
         pb = float(m.bmcsl_pressure(phi, 0.1))
         assert x == pytest.approx(phi, abs=1e-9), src
         assert d == pytest.approx(f["z0"] / pb - 1, abs=6e-5), src
@@ -347,6 +349,16 @@ def test_a_slowest_rate_with_few_realisations_does_not_define_pi0(tmp_path, join
         ck.build_cake(en.load_campaign([only]), 0.1, join)
 
 
+class _ConstantStepBias:
+    """A k independent of φ, in the interface of en.StepBias (the closures' former k)."""
+
+    def __init__(self, k):
+        self._k = k
+
+    def k(self, phi):
+        return np.full(np.shape(phi), self._k)
+
+
 def test_the_slowest_rate_offset_was_the_step_bias_and_the_equation_of_state():
     """The measurement behind k(φ) and :class:`ck.EquationOfState`, on the committed campaign:
     below the glass (0.52 – 0.56) the N = 500 realisations at Pe = −1e-4, corrected with the
@@ -367,13 +379,11 @@ def test_the_slowest_rate_offset_was_the_step_bias_and_the_equation_of_state():
                   + (dk * b["c_eff"][sel] * z) ** 2 + ee ** 2)
     assert np.all(np.abs(z - ze) < 3 * sig), (z - ze) / sig
     assert abs(np.mean(z / ze - 1)) < 0.003
-    # the former treatment, bin by bin from the same realisations
-    x = np.concatenate([r.phi for r in g.runs])
-    zo = np.concatenate([en.bias_corrected(r.pressure, r.dt, 1.6) for r in g.runs])
-    cut = np.floor(x / en.BIN_WIDTH + 1e-9)
-    old = [zo[cut == c].mean() / float(m.bmcsl_pressure(x[cut == c].mean(), 0.1)) - 1
-           for c in np.unique(cut) if 0.52 <= x[cut == c].mean() <= ck.PHI_A]
-    assert np.all(np.array(old) > 0.005) and np.mean(old) > 0.01
+    # the former treatment (a constant k = 1.6, BMCSL), binned as the builder bins
+    bo = g.bins(_ConstantStepBias(1.6))
+    so = (bo["phi"] >= 0.52) & (bo["phi"] <= ck.PHI_A)
+    old = bo["z"][so] / m.bmcsl_pressure(bo["phi"][so], 0.1) - 1
+    assert np.all(old > 0.005) and np.mean(old) > 0.01
 
 
 # --------------------------------------------------------------------------------------------
