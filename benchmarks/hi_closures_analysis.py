@@ -636,6 +636,164 @@ def compression(records: list[dict]) -> tuple[list[dict], list[dict]]:
     return entries, cmp_rows
 
 
+#: hard-core gap of the dilute comparison that matches the runs' overlap resolution
+#: (r = 2 + resolve_gap = 2 + 1e-4 in a, i.e. b/a - 1 = 5e-5)
+RESOLVED_BHAT = 1.0 + 5e-5
+#: "exact" contact of the dilute comparison (the HI limit b/a -> 1)
+EXACT_BHAT = 1.0 + 1e-6
+
+
+def dilute_compression_excess(pe: float, bhat: float = EXACT_BHAT) -> float:
+    """(κᴱ(Pe) − κᴱ(0))/κᴱ(0) of the dilute theory with HI (micro.dilute: steady
+    compression and linear response, per φ²): the compression-induced rise of the
+    hydrodynamic bulk viscosity over its equilibrium value, the quantity the thesis's
+    Fig. 6.18 scaling (κᴴ − κ′∞)/(κ₀ᴴ g₀(2; φ)) reduces to as φ → 0 (there g₀ → 1 and
+    κ₀ᴴ = κᴱ(0)φ²)."""
+    from micro.dilute.steady import linear_response, steady_compression
+
+    k0 = linear_response(bhat=bhat).kappa_E
+    return (steady_compression(pe, bhat=bhat, keep_profile=False).kappa_E - k0) / k0
+
+
+def compression_excess_vs_dilute(entries: list[dict], steps: list[dict]) -> list[dict]:
+    """The compression-induced κᴴ of the runs and of Table 6.7 in the thesis's Fig. 6.18
+    scaling, S = (κᴴ − κ′∞)/(κ₀ᴴ g₀(2; φ)), κ′∞ = κ₀ᴴ + (4/3)φ (κᴴ in Table 6.7's
+    normalisation), beside the dilute theory's limit of S at the run's Pe.
+
+    κ₀ᴴ of the runs: the hard-sphere equilibrium value, the Δτ → 0 fit of ``sampling_step``
+    (largest N per φ), interpolated linearly in ln κ between its φ (relative error likewise);
+    of the table: Table 5.11 at the same φ (its own sampling step's value, as the thesis's
+    compressions and Table 5.11 share the protocol).  g₀: Carnahan–Starling.  Errors: the
+    κᴴ error and κ₀ᴴ's, propagated (dS/dκ₀ = −(κᴴ − (4/3)φ)/(κ₀²g₀)).  The dilute limit is
+    given at the exact contact (b/a − 1 = 1e-6) and at the hard core that matches the runs'
+    overlap resolution (r = 2 + 1e-4: :data:`RESOLVED_BHAT`), which measures what the
+    overlap treatment can do to S."""
+    from closures import thesis
+    from closures.models import contact_value
+
+    t67 = thesis.asd_compression_kappa_h(interparticle=False)
+    t511 = thesis.equilibrium("5.11")
+    tab511 = {round(float(p), 3): (float(v), float(e))
+              for p, v, e in zip(t511.phi, t511.value, t511.error)}
+    best = {}
+    for r in steps:
+        if r["phi"] not in best or r["N"] > best[r["phi"]]["N"]:
+            best[r["phi"]] = r
+    if len(best) < 2:
+        return []
+    xs = np.array(sorted(best))
+    ln_a = np.log([best[x]["fit_sqrt_dt"]["a"] for x in xs])
+    rel = np.array([best[x]["fit_sqrt_dt"]["a_err"] / best[x]["fit_sqrt_dt"]["a"]
+                    for x in xs])
+
+    def scaled(kh, khe, k0, k0e, phi):
+        g0 = float(contact_value(phi))
+        s = (kh - k0 - 4.0 / 3.0 * phi) / (k0 * g0)
+        ds_dk0 = -(kh - 4.0 / 3.0 * phi) / (k0 * k0 * g0)
+        return s, math.hypot(khe / (k0 * g0), ds_dk0 * k0e)
+
+    dilute = {}
+    rows = []
+    for e in entries:
+        phi, pe = e["phi"], e["pe"]
+        if not xs[0] <= phi <= xs[-1]:
+            continue
+        if pe not in dilute:
+            dilute[pe] = (dilute_compression_excess(pe, EXACT_BHAT),
+                          dilute_compression_excess(pe, RESOLVED_BHAT))
+        k0 = float(np.exp(np.interp(phi, xs, ln_a)))
+        k0e = k0 * float(np.interp(phi, xs, rel))
+        s_run = scaled(e["kappa_h"], e["kappa_h_err"], k0, k0e, phi)
+        row = {"phi": phi, "pe": pe, "row": e["row"], "N": e["N"], "runs": e["runs"],
+               "kappa0_h_runs_dt0": [k0, k0e], "S_runs": list(s_run),
+               "dilute_S": dilute[pe][0], "dilute_S_resolved_gap": dilute[pe][1],
+               "runs_over_dilute": s_run[0] / dilute[pe][0]}
+        ref = table_at_row(t67, phi, -6.0 * pe / (1.0 - phi))
+        t5 = tab511.get(round(phi, 3))
+        if ref is not None and t5 is not None:
+            s_tab = scaled(ref[0], ref[1], t5[0], t5[1], phi)
+            row.update({"S_table6_7": list(s_tab), "table_over_dilute": s_tab[0] / dilute[pe][0],
+                        "sigma_runs_vs_table": sigma(*s_run, *s_tab)})
+        rows.append(row)
+    return rows
+
+
+def table_6_7_lowest_row_base(steps: list[dict]) -> list[dict]:
+    """What Table 6.7's slowest compression (row 0.1, Pe = −0.1(1 − φ)/6: the dilute theory's
+    S there is ≈ 0.04, so the structure is nearly the equilibrium one) leaves for the pair
+    part under each single-particle normalisation: T6.7 − (4/3)φ (the thesis's κ′∞ − (4/3)ηφ,
+    §6.5) and T6.7 − (4/3)φ/(1 − φ) (the runs' fluid-rate single particle), each against
+    Table 5.11 and against the hard-sphere equilibrium κ₀ᴴ (the Δτ → 0 fit of
+    ``sampling_step``, largest N).  A pair part below the equilibrium one would rule a
+    normalisation out (compression only raises κᴴ)."""
+    from closures import thesis
+
+    t67 = thesis.asd_compression_kappa_h(interparticle=False)
+    t511 = thesis.equilibrium("5.11")
+    tab511 = {round(float(p), 3): (float(v), float(e))
+              for p, v, e in zip(t511.phi, t511.value, t511.error)}
+    best = {}
+    for r in steps:
+        if r["phi"] not in best or r["N"] > best[r["phi"]]["N"]:
+            best[r["phi"]] = r
+    rows = []
+    for phi, r in sorted(best.items()):
+        low = table_at_row(t67, phi, 0.1)
+        t5 = tab511.get(round(phi, 3))
+        if low is None or t5 is None:
+            continue
+        a, ae = r["fit_sqrt_dt"]["a"], r["fit_sqrt_dt"]["a_err"]
+        row = {"phi": phi, "table6_7_row0.1": list(low), "table5_11": list(t5),
+               "kappa0_h_dt0": [a, ae]}
+        for name, single in (("single_4phi_3", 4.0 / 3.0 * phi),
+                             ("single_fluid_rate", 4.0 / 3.0 * phi / (1.0 - phi))):
+            pair = low[0] - single
+            row[name] = {"pair": [pair, low[1]],
+                         "over_table5_11": pair / t5[0],
+                         "sigma_vs_table5_11": sigma(pair, low[1], *t5),
+                         "over_dt0": pair / a, "sigma_vs_dt0": sigma(pair, low[1], a, ae)}
+        rows.append(row)
+    return rows
+
+
+def lowest_row_ratio(base: list[dict]) -> dict | None:
+    """Weighted mean and χ²/dof over φ of the slowest row's pair part / κ₀ᴴ(Δτ → 0), in
+    Table 6.7's stated normalisation (− (4/3)φ); the error is the table's, Birge-scaled."""
+    if len(base) < 2:
+        return None
+    r = np.array([b["single_4phi_3"]["over_dt0"] for b in base])
+    e = np.array([b["table6_7_row0.1"][1] / b["kappa0_h_dt0"][0] for b in base])
+    w = 1.0 / e**2
+    m = float(np.sum(w * r) / np.sum(w))
+    chi2 = float(np.sum(w * (r - m) ** 2))
+    dof = len(r) - 1
+    return {"mean": m, "err": float(np.sqrt(1.0 / np.sum(w)) * max(1.0, math.sqrt(chi2 / dof))),
+            "chi2_dof": chi2 / dof, "phi": [b["phi"] for b in base]}
+
+
+def compression_with_lowest_row_ratio(entries: list[dict], ratio: dict | None) -> list[dict]:
+    """The runs' compression κᴴ with their pair part (κᴴ − (4/3)φ) multiplied by the ratio
+    Table 6.7's slowest row implies (:func:`lowest_row_ratio`), against Table 6.7: whether
+    one φ-independent factor on the pair part accounts for the whole gap."""
+    if ratio is None:
+        return []
+    from closures import thesis
+
+    t67 = thesis.asd_compression_kappa_h(interparticle=False)
+    rows = []
+    for e in entries:
+        phi = e["phi"]
+        ref = table_at_row(t67, phi, -6.0 * e["pe"] / (1.0 - phi))
+        if ref is None:
+            continue
+        pair = e["kappa_h"] - 4.0 / 3.0 * phi
+        v = 4.0 / 3.0 * phi + ratio["mean"] * pair
+        ve = math.hypot(ratio["mean"] * e["kappa_h_err"], ratio["err"] * pair)
+        rows.append({"phi": phi, "pe": e["pe"], "N": e["N"], "value": [v, ve],
+                     "table": list(ref), "sigma": sigma(v, ve, *ref)})
+    return rows
+
+
 # ----------------------------------------------------------------------------- output
 
 def summarise(results: Path) -> dict:
@@ -656,6 +814,8 @@ def summarise(results: Path) -> dict:
         cubic = json.loads(CUBIC_JSON.read_text())["rows"]
     kh, kh_cmp = kappa_h(pooled)
     comp, comp_cmp = compression(cp)
+    base67 = table_6_7_lowest_row_base(kh_cmp["sampling_step"])
+    ratio67 = lowest_row_ratio(base67)
     comparisons = {
         "normalisation": {
             "K": "zero-volume-flux frame (Batchelor's); K = <U.F>/U_Stokes",
@@ -673,6 +833,12 @@ def summarise(results: Path) -> dict:
         "cubic_array_vs_published_sd": cubic_vs_published_sd(cubic),
         **{"kappa_h_" + k: v for k, v in kh_cmp.items()},
         "compression_vs_tables_6_4_6_7": comp_cmp,
+        "compression_kappa_h_excess_vs_dilute": compression_excess_vs_dilute(
+            comp, kh_cmp["sampling_step"]),
+        "table6_7_lowest_row_base": base67,
+        "table6_7_lowest_row_ratio": ratio67,
+        "compression_kappa_h_with_lowest_row_ratio": compression_with_lowest_row_ratio(
+            comp, ratio67),
         "pooled_highfreq": [
             {"engine": k[0], "phi": k[1], "N": k[2], "min_gap": k[3], "bd_dt": k[4], **v}
             for k, v in pooled.items()],
@@ -802,6 +968,48 @@ def markdown(s: dict) -> str:
                       if x else ["–", "–", "–"])
         lines.append(f"| {r['nominal_row']:g} | {r['N']} | {r['runs']} | {r['phi']:g} | "
                      f"{r['row_at_phi']:.1f} | " + " | ".join(cells) + " |")
+    ex = c.get("compression_kappa_h_excess_vs_dilute", [])
+    if ex:
+        lines += ["", "Compression-induced κᴴ in the thesis's Fig. 6.18 scaling, "
+                  "S = (κᴴ − κ′∞)/(κ₀ᴴ g₀), against the dilute theory's S at the run's Pe "
+                  "(exact contact; hard core at the runs' resolved gap):", "",
+                  "| Pe | N | φ | κ₀ᴴ (Δτ → 0) | S runs | S Table 6.7 | σ | dilute S "
+                  "(resolved gap) | runs / dilute | table / dilute |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for r in ex:
+            st = r.get("S_table6_7")
+            lines.append(
+                f"| {r['pe']:g} | {r['N']} | {r['phi']:g} | {_f(*r['kappa0_h_runs_dt0'])} | "
+                f"{_f(*r['S_runs'], nd=2)} | {_f(*st, nd=2) if st else '–'} | "
+                f"{_s(r.get('sigma_runs_vs_table'))} | {r['dilute_S']:.3f} "
+                f"({r['dilute_S_resolved_gap']:.3f}) | {r['runs_over_dilute']:.2f} | "
+                f"{r['table_over_dilute']:.2f} |" if st else
+                f"| {r['pe']:g} | {r['N']} | {r['phi']:g} | {_f(*r['kappa0_h_runs_dt0'])} | "
+                f"{_f(*r['S_runs'], nd=2)} | – | – | {r['dilute_S']:.3f} "
+                f"({r['dilute_S_resolved_gap']:.3f}) | {r['runs_over_dilute']:.2f} | – |")
+    base = c.get("table6_7_lowest_row_base", [])
+    if base:
+        lines += ["", "Table 6.7's slowest row (0.1) minus each single-particle part, against "
+                  "Table 5.11 and the hard-sphere equilibrium κ₀ᴴ (Δτ → 0):", "",
+                  "| φ | T6.7 row 0.1 | − (4/3)φ | /T5.11 | /κ₀ᴴ | σ vs κ₀ᴴ | − (4/3)φ/(1 − φ) "
+                  "| /T5.11 | /κ₀ᴴ | σ vs κ₀ᴴ |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for r in base:
+            cells = []
+            for k in ("single_4phi_3", "single_fluid_rate"):
+                x = r[k]
+                cells += [_f(*x["pair"]), f"{x['over_table5_11']:.2f}", f"{x['over_dt0']:.2f}",
+                          _s(x["sigma_vs_dt0"])]
+            lines.append(f"| {r['phi']:g} | {_f(*r['table6_7_row0.1'])} | " + " | ".join(cells)
+                         + " |")
+        q = c.get("table6_7_lowest_row_ratio")
+        if q:
+            lines += ["", f"Pair part / κ₀ᴴ of the slowest row ((4/3)φ reading): "
+                      f"{q['mean']:.3f} ± {q['err']:.3f} (χ²/dof {q['chi2_dof']:.2f}). The "
+                      "runs' compression κᴴ with their pair part × this factor against "
+                      "Table 6.7: " + ", ".join(
+                          f"Pe {r['pe']:g} N {r['N']} φ {r['phi']:g} {_s(r['sigma'])}"
+                          for r in c.get("compression_kappa_h_with_lowest_row_ratio", []))
+                      + "."]
     return "\n".join(lines) + "\n"
 
 

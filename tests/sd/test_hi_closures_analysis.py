@@ -333,3 +333,53 @@ def test_compression_vs_tables_6_4_6_6_6_7(committed):
         assert abs(c["Pi_B_minus_1"]["sigma"]) < 2.0, c
         assert abs(c["kappa_b"]["sigma"]) < 2.0, c
         assert abs(c["kappa_h"]["sigma"]) < 2.5, c
+
+
+def test_dilute_compression_excess_and_the_resolved_gap(mod):
+    """The dilute limit of the Fig. 6.18 scaling, S = (κᴱ(Pe) − κᴱ(0))/κᴱ(0): 0 at Pe → 0
+    (linear in Pe: S(−1e-3)/S(−2e-3) = 1/2 within 3 %), growing with |Pe| to a plateau
+    (|Pe| 1e3 → 1e4 changes it by < 1 %); and a hard core at the runs' resolved overlap gap
+    (r = 2 + 1e-4, b/a − 1 = 5e-5) instead of the exact contact moves it by < 0.2 % at both
+    campaign rates — the overlap treatment cannot make the 15–30 % κᴴ gap to Table 6.7."""
+    s1, s2 = mod.dilute_compression_excess(-1e-3), mod.dilute_compression_excess(-2e-3)
+    assert 0 < s1 and s1 / s2 == pytest.approx(0.5, rel=0.03)
+    vals = [mod.dilute_compression_excess(p) for p in (-0.1, -1.2917, -12.917, -1e3, -1e4)]
+    assert all(a < b for a, b in zip(vals, vals[1:]))
+    assert vals[-1] / vals[-2] - 1 < 0.01
+    for pe in (-1.2917, -12.917):
+        exact = mod.dilute_compression_excess(pe, mod.EXACT_BHAT)
+        resolved = mod.dilute_compression_excess(pe, mod.RESOLVED_BHAT)
+        assert abs(resolved / exact - 1) < 2e-3, pe
+
+
+def test_compression_kappa_h_excess_in_the_thesis_scaling(committed):
+    """In the thesis's Fig. 6.18 scaling the compression-induced part of the runs' κᴴ agrees
+    with Table 6.7's within 2σ at every (rate, φ, N) (measured: −1.6 … +0.5σ), and both lie
+    below the dilute theory's limit (0.4–0.9 of it: the table does not show the 'excellent
+    agreement' of the text in this scaling either)."""
+    rows = committed["comparisons"]["compression_kappa_h_excess_vs_dilute"]
+    assert len(rows) >= 16
+    for r in rows:
+        assert abs(r["sigma_runs_vs_table"]) < 2.0, r
+        assert 0.3 < r["runs_over_dilute"] < 1.0 and 0.5 < r["table_over_dilute"] < 1.0, r
+
+
+def test_table_6_7_pair_part_is_one_factor_above_the_runs(committed):
+    """Table 6.7's slowest row (0.1), in its stated normalisation (− (4/3)φ), leaves a pair
+    part that is one φ-independent multiple of the hard-sphere equilibrium κ₀ᴴ over
+    φ = 0.1 – 0.5 (measured 1.32 ± 0.04, χ²/dof 0.05), where the dilute theory's excess at
+    that rate (S ≈ 0.04 × g₀) would give 1.05 at φ 0.1 rising to ≈ 1.2 at 0.5; and that one
+    factor on the runs' pair part brings every compression κᴴ (two rates, φ 0.15 – 0.3,
+    N 27 and 100) within 1.5σ of Table 6.7, where without it the mean offset is below −1σ.
+    The fluid-rate reading (− (4/3)φ/(1 − φ)) is not excluded: its pair part is 0.73 – 1.19
+    of κ₀ᴴ, within 2.5σ at every φ."""
+    q = committed["comparisons"]["table6_7_lowest_row_ratio"]
+    assert 1.2 < q["mean"] < 1.45 and q["chi2_dof"] < 1.0
+    assert len(q["phi"]) >= 5
+    for b in committed["comparisons"]["table6_7_lowest_row_base"]:
+        assert abs(b["single_fluid_rate"]["sigma_vs_dt0"]) < 2.5, b
+    scaled = committed["comparisons"]["compression_kappa_h_with_lowest_row_ratio"]
+    assert len(scaled) >= 16 and all(abs(r["sigma"]) < 1.5 for r in scaled)
+    raw = [c["kappa_h"]["sigma"]
+           for c in committed["comparisons"]["compression_vs_tables_6_4_6_7"]]
+    assert np.mean(raw) < -1.0
