@@ -11,7 +11,7 @@ description: 'Issue 20 stage 1 production: BD (no HI) compression to jamming of 
   (up to 3.3 sigma) where the N = 1000 Pe -1e-3 ones are within 0.5 %; two jobs of 2 realisations at N = 500, Pe -1e-3 (est. 300 CPU s each) tell an N = 500 size effect from a rate effect. Result of the
   check: at Pe -1e-3 the N = 500 realisations (4) sit +2.39 +- 0.63 % above BMCSL below the glass against +2.23 +- 0.26 % for N = 1000: no size effect within 0.7 %. The Pe -1e-4 pair''s +1.28 % is then
   not N = 500; two more Pe -1e-4 realisations (b2, b3; 2518 CPU s measured for b1) make the 4 that MIN_PI0_RUNS asks for and tell whether the dense-fluid excess is rate-dependent (kappa at -1e-4 would be
-  ~5x the -1e-3 one) or scatter.'
+  ~5x the -1e-3 one) or scatter. Extension (seventh sitting): a fifth Pe = -1e-4 realisation (b4, seed 21044; block 3 took 2741 CPU s, estimate 3000): the glass Pi0 and phi_J rest on four.'
 jobs:
 - id: jam_s0.1_pe-0.01_N1000_b0
   command:
@@ -233,3 +233,13 @@ jobs:
   outputs:
   - '{results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b3.json'
   estimate_cpu_s: 2895
+- id: jam_s0.1_pe-0.0001_N500_b4
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_jamming/ckpt && {python} -m micro bd compress --pe -0.0001 --n 500 --runs 1 --seed 21044 --phi-start 0.40 --phi-end 0.66 --pressure-stop 100 --polydispersity 0.1 --phi-targets
+    0.45 0.5 0.52 0.55 0.58 0.6 0.62 --checkpoint {results}/bd_jamming/ckpt/jam_s0.1_pe-0.0001_N500_b4.h5 --json > {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b4.json.tmp && mv {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b4.json.tmp
+    {results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b4.json
+  outputs:
+  - '{results}/bd_jamming/jam_s0.1_pe-0.0001_N500_b4.json'
+  estimate_cpu_s: 3000
