@@ -11,7 +11,8 @@ description: 'Issue 21 item 4/5: Green-Kubo kappa_B with HI (thesis Table 5.7) f
   CPU s). Then seed blocks 4-5 at the default step (seed 1250 + 1000*phi + block; 140-530 CPU s per run measured), then the two N = 343 runs. Estimates are the measured CPU s plus 10 %. Extension (seventh
   sitting): the step is decided for the thesis step (dt = 2e-3 a^2/2D, the thesis ASDB-nf step; at phi 0.3 it gives 1.10x Table 5.7 (+0.8 sigma), the default step 1.93x (+4.7 sigma)), so more dt = 2e-3
   seeds, sized from the measured per-run scatter at that step (phi 0.3: 11 % from 6 runs, phi 0.4: 23 % from 6): totals of 6, 6, 12, 18 runs at phi 0.1, 0.2, 0.3, 0.4 (about +-6 % at 0.3, +-13 % at 0.4),
-  round robin over phi so a partial plan stays balanced; estimates are the measured CPU s (85-270 s per run) plus 10 %. 26 jobs, 5740 CPU s.'
+  round robin over phi so a partial plan stays balanced; estimates are the measured CPU s (85-270 s per run) plus 10 %. 26 jobs, 5740 CPU s. Then six more default-step (dt 1e-3) seeds at phi 0.3 (s1556-1561,
+  333-390 CPU s measured, +10 %): there the two steps disagree by 3.5 sigma (2.80 +- 0.29 against 1.59 +- 0.18 from 6 runs each), the step question the campaign must settle; 12 runs per step there.'
 jobs:
 - id: asd_gk_phi0.1_N125_s1350
   command:
@@ -2053,3 +2054,183 @@ jobs:
   outputs:
   - '{results}/hi_greenkubo/asd_gk_phi0.4_N125_s1727_dt0.002.json'
   estimate_cpu_s: 290
+- id: asd_gk_phi0.3_N125_s1556
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '125'
+  - --steps
+  - '20000'
+  - --dt
+  - 1e-3
+  - --seed
+  - '1556'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1556.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1556.json'
+  estimate_cpu_s: 410
+- id: asd_gk_phi0.3_N125_s1557
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '125'
+  - --steps
+  - '20000'
+  - --dt
+  - 1e-3
+  - --seed
+  - '1557'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1557.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1557.json'
+  estimate_cpu_s: 410
+- id: asd_gk_phi0.3_N125_s1558
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '125'
+  - --steps
+  - '20000'
+  - --dt
+  - 1e-3
+  - --seed
+  - '1558'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1558.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1558.json'
+  estimate_cpu_s: 410
+- id: asd_gk_phi0.3_N125_s1559
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '125'
+  - --steps
+  - '20000'
+  - --dt
+  - 1e-3
+  - --seed
+  - '1559'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1559.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1559.json'
+  estimate_cpu_s: 410
+- id: asd_gk_phi0.3_N125_s1560
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '125'
+  - --steps
+  - '20000'
+  - --dt
+  - 1e-3
+  - --seed
+  - '1560'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1560.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1560.json'
+  estimate_cpu_s: 410
+- id: asd_gk_phi0.3_N125_s1561
+  command:
+  - '{python}'
+  - -m
+  - micro
+  - asd
+  - equilibrium
+  - --phi
+  - '0.3'
+  - --n
+  - '125'
+  - --steps
+  - '20000'
+  - --dt
+  - 1e-3
+  - --seed
+  - '1561'
+  - --blocks
+  - '4'
+  - --max-lag-tau
+  - '2'
+  - --factor
+  - krylov
+  - --correlation
+  - --no-progress
+  - --out
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1561.json'
+  outputs:
+  - '{results}/hi_greenkubo/asd_gk_phi0.3_N125_s1561.json'
+  estimate_cpu_s: 410
