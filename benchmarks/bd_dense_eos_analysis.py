@@ -3,14 +3,15 @@ at φ = 0.52 – 0.56 from BD, against the BMCSL equation and against the slow c
 the ``bd_jamming`` campaign at the same φ (the cake's Π₀ question, benchmarks/CAMPAIGNS.md).
 
     python benchmarks/bd_dense_eos_analysis.py                   # the repo's campaign results
-    python benchmarks/bd_dense_eos_analysis.py --eos DIR --jamming DIR --out-json S.json \\
-        --out-md S.md --figure F.png
+    python benchmarks/bd_dense_eos_analysis.py --eos DIR [DIR ...] --jamming DIR \\
+        --out-json S.json --out-md S.md --figure F.png
 
-Inputs: the JSON outputs of ``benchmarks/bd_poly_pressure.py`` (one dense state per φ, then
-equilibrium runs of equal length τ at several steps Δτ from it) and the ``bd_jamming`` job
-outputs (:func:`closures.ensemble.load_campaign`).  Z = Π/nkT throughout.
+Inputs: the JSON outputs of ``benchmarks/bd_poly_pressure.py`` (each one dense state per φ,
+then equilibrium runs of equal length τ at several steps Δτ from it; the first states in
+``bd_dense_eos/``, the independent second ones in ``bd_dense_eos_repeat/``) and the
+``bd_jamming`` job outputs (:func:`closures.ensemble.load_campaign`).  Z = Π/nkT throughout.
 
-Per φ of the equilibrium runs:
+Per state (``points``, one per φ and file):
 
 * ``dt0``: Z(Δτ → 0) and the step-bias coefficient k of this state,
   :func:`closures.ensemble.fit_step_bias` (1/Z_raw linear in √Δτ, slope k/6: the correction
@@ -26,6 +27,11 @@ Per φ of the equilibrium runs:
   The excess implies κ/η = (3/4)φ ΔZ/|Pe_v| (thesis eq. 6.7, Pe on the volume-equivalent
   radius as in the cake); beside it the same with BMCSL as Π₀, as the cake had it before this
   campaign.
+
+Per φ (``pooled``): the states' Z₀/Z_BMCSL − 1 and k pooled by
+:func:`closures.ensemble.pool_states` (inverse-variance mean, Birge-scaled by the states'
+scatter) — the nodes the closures use (:data:`closures.cake.EOS_CORRECTION_NODES`,
+:data:`closures.ensemble.BIAS_K_NODES`).
 
 The dense states are equilibrated at Δτ = 2e-4 for ``equilibration.tau`` before the runs; the
 two quarters of the equilibration after its midpoint are reported (``equilibration``) — a
@@ -54,9 +60,10 @@ from closures.ensemble import (  # noqa: E402
     bias_corrected,
     fit_step_bias,
     load_campaign,
+    pool_states,
 )
 
-DEFAULT_EOS = HERE / "results" / "bd_dense_eos"
+DEFAULT_EOS = (HERE / "results" / "bd_dense_eos", HERE / "results" / "bd_dense_eos_repeat")
 DEFAULT_JAMMING = HERE / "results" / "bd_jamming"
 DEFAULT_JSON = HERE / "results" / "bd_dense_eos_summary.json"
 DEFAULT_MD = HERE / "results" / "bd_dense_eos_summary.md"
@@ -66,22 +73,27 @@ THESIS_DT = 2e-4
 POLYDISPERSITY = 0.1
 
 
-def read_points(folder: Path) -> tuple[list[dict], dict]:
-    """Every equilibrium point of the folder's ``*.json`` (sorted by φ) and a digest of them."""
-    files = sorted(Path(folder).glob("*.json"))
-    if not files:
-        raise FileNotFoundError(f"no equilibrium EOS results (*.json) in {folder}")
+def read_points(folders) -> tuple[list[dict], dict]:
+    """Every equilibrium point of the folders' ``*.json`` (one folder or several; sorted by
+    φ, then folder and file) and a digest of them (names as ``folder/file``)."""
+    folders = [Path(folders)] if isinstance(folders, (str, Path)) else [Path(f) for f in folders]
     h = hashlib.sha256()
-    pts = []
-    for f in files:
-        raw = f.read_bytes()
-        h.update(f.name.encode() + b"\0" + raw)
-        for p in json.loads(raw)["points"]:
-            if p["polydispersity"] != POLYDISPERSITY:
-                continue
-            pts.append({**p, "_file": f.name})
+    pts, names = [], []
+    for folder in folders:
+        files = sorted(folder.glob("*.json"))
+        if not files:
+            raise FileNotFoundError(f"no equilibrium EOS results (*.json) in {folder}")
+        for f in files:
+            raw = f.read_bytes()
+            name = f"{folder.name}/{f.name}"
+            names.append(name)
+            h.update(name.encode() + b"\0" + raw)
+            for p in json.loads(raw)["points"]:
+                if p["polydispersity"] != POLYDISPERSITY:
+                    continue
+                pts.append({**p, "_file": name})
     return sorted(pts, key=lambda p: p["phi"]), {"eos_digest": h.hexdigest(),
-                                                 "eos_files": [f.name for f in files]}
+                                                 "eos_files": names}
 
 
 def equilibrium_row(p: dict) -> dict:
@@ -132,7 +144,27 @@ def compression_at(groups, phi: float) -> list[dict]:
     return out
 
 
-def summarise(eos: Path, jamming: Path) -> dict:
+def pooled_nodes(rows: list[dict]) -> list[dict]:
+    """Per φ: the states' Δτ → 0 fits pooled (:func:`closures.ensemble.pool_states`), as
+    Z₀/Z_BMCSL − 1 and k — the closures' nodes."""
+    by = {}
+    for r in rows:
+        by.setdefault(round(r["phi"], 6), []).append(r)
+    out = []
+    for phi, rs in sorted(by.items()):
+        fits = [{"z0": r["dt0"]["z"], "z0_err": r["dt0"]["err"], "k": r["dt0"]["k_fit"],
+                 "k_err": r["dt0"]["k_fit_err"]} for r in rs]
+        q = pool_states(fits)
+        pb = rs[0]["bmcsl"]
+        out.append({"phi": phi, "states": q["states"], "files": [r["file"] for r in rs],
+                    "bmcsl": pb, "z0": q["z0"], "z0_err": q["z0_err"],
+                    "dev": q["z0"] / pb - 1, "dev_err": q["z0_err"] / pb,
+                    "z0_chi2": q["z0_chi2"], "k": q["k"], "k_err": q["k_err"],
+                    "k_chi2": q["k_chi2"]})
+    return out
+
+
+def summarise(eos, jamming: Path) -> dict:
     """The summary of the campaign folders (module docstring)."""
     pts, prov = read_points(eos)
     groups = load_campaign([jamming])
@@ -161,6 +193,7 @@ def compare(pts: list[dict], groups, prov: dict) -> dict:
         rows.append(r)
     return {"what": "equilibrium BD Z of the S = 0.1 mixture vs BMCSL and vs the bd_jamming "
                     "compressions at the same phi", "points": rows,
+            "pooled": pooled_nodes(rows),
             "provenance": {**prov, "step_bias": STEP_BIAS.record()}}
 
 
@@ -184,6 +217,13 @@ def markdown(s: dict) -> str:
                      f"{d['k_fit_err']:.3f} ({d['chi2']:.2g}/{d['dof']}) | {a['k']:.3f} | "
                      f"{a['z']:.3f} ± {a['err']:.3f} | {a['dev_pct']:+.2f} ± "
                      f"{a['dev_pct_err']:.2f} % ({a['sigma']:+.1f}σ) | {halves} |")
+    lines += ["", "Pooled per φ (the closures' nodes; Birge-scaled by the states' scatter):",
+              "", "| φ | states | Z₀/Z_BMCSL − 1 | χ² of states | k | χ² of states |",
+              "|---|---|---|---|---|---|"]
+    for q in s.get("pooled", []):
+        lines.append(f"| {q['phi']:g} | {q['states']} | {100 * q['dev']:+.2f} ± "
+                     f"{100 * q['dev_err']:.2f} % | {q['z0_chi2']:.2f} | {q['k']:.3f} ± "
+                     f"{q['k_err']:.3f} | {q['k_chi2']:.2f} |")
     lines += ["",
               "Compressions (bd_jamming, S = 0.1, bias-corrected, interpolated at φ): excess "
               "over the equilibrium Z at 2e-4 (same step, same correction) and the κ it implies, "
@@ -231,6 +271,11 @@ def figure(s: dict, jamming: Path, path: Path) -> None:
         ax.errorbar(phi + (0.001 if key == "dt0" else 0), [r[key]["dev_pct"] for r in s["points"]],
                     [r[key]["dev_pct_err"] for r in s["points"]], fmt=mk, color="k",
                     mfc="none" if key == "dt0" else "k", ms=6, capsize=3, label=lab)
+    pooled = s.get("pooled", [])
+    if pooled:
+        ax.errorbar([q["phi"] - 0.001 for q in pooled], [100 * q["dev"] for q in pooled],
+                    [100 * q["dev_err"] for q in pooled], fmt="o", color="C3", ms=6, capsize=3,
+                    label="equilibrium, Δτ → 0, states pooled (the nodes)")
     from closures.cake import EquationOfState
 
     grid = np.linspace(0.49, 0.575, 80)
@@ -250,8 +295,8 @@ def figure(s: dict, jamming: Path, path: Path) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--eos", type=Path, default=DEFAULT_EOS,
-                    help="folder of bd_poly_pressure.py JSON outputs")
+    ap.add_argument("--eos", type=Path, nargs="+", default=list(DEFAULT_EOS),
+                    help="folders of bd_poly_pressure.py JSON outputs (independent states)")
     ap.add_argument("--jamming", type=Path, default=DEFAULT_JAMMING,
                     help="folder of the bd_jamming job outputs")
     ap.add_argument("--out-json", type=Path, default=DEFAULT_JSON)

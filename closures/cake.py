@@ -83,15 +83,16 @@ DATA_RAMP = 0.02
 MIN_PI0_RUNS = 4
 #: the equilibrium EOS of the S = 0.1 mixture (uniform diameters) measured by the project's BD
 #: where the dense fluid leaves BMCSL: (φ, Z₀/Z_BMCSL − 1, standard error), Z₀ the Δτ → 0
-#: pressure of :func:`closures.ensemble.fit_step_bias` over runs at four steps from one state
-#: (benchmarks/results/bd_dense_eos/: N = 1000, τ = 40 per step, 50 τ equilibrated;
-#: ``tests/closures/test_cake.py`` refits them from those files). At φ ≤ 0.5 the project's
+#: pressure of :func:`closures.ensemble.fit_step_bias` over runs at four steps from one state,
+#: two independent states per φ pooled by :func:`closures.ensemble.pool_states`
+#: (benchmarks/results/bd_dense_eos/ and bd_dense_eos_repeat/: N = 1000, τ = 40 per step, 50 τ
+#: equilibrated; ``tests/closures/test_cake.py`` refits them from those files). At φ ≤ 0.5 the project's
 #: BD agrees with BMCSL (docs/bd.md: φ 0.3, 0.4, 0.5 at S = 0.1 and 0.2; at 0.5, S = 0.1,
 #: +0.03 ± 0.67 % by the same fit), so δ = 0 there.
 EOS_CORRECTION_NODES: dict[float, tuple[tuple[float, float, float], ...]] = {
-    0.1: ((0.52, -0.0009, 0.0018),
-          (0.54, 0.0104, 0.0030),
-          (0.56, 0.0129, 0.0046)),
+    0.1: ((0.52, 0.0002, 0.0014),
+          (0.54, 0.0076, 0.0036),
+          (0.56, 0.0115, 0.0027)),
 }
 #: the correction's form, δ = a·(φ − φ₀)^p above φ₀ (0 below: BMCSL verified there); p = 2
 #: keeps Z and dZ/dφ continuous at φ₀
@@ -116,12 +117,13 @@ class EquationOfState:
     continued into the glass blend (:data:`PHI_A` … :data:`PHI_B`), where its weight falls
     to zero.
 
-    Measured (docs/bd.md): δ = −0.09 ± 0.18 %, +1.04 ± 0.30 %, +1.29 ± 0.46 % at φ = 0.52,
-    0.54, 0.56 — the metastable fluid's pressure rising above the analytic equation past
-    freezing, as simulations of equal spheres show (Speedy, J. Phys. Condens. Matter 9, 8591
-    (1997); Kolafa, Labík & Malijevský, Phys. Chem. Chem. Phys. 6, 2335 (2004)). The fit:
-    a = 4.2 ± 1.4 (Birge-scaled), χ² = 3.8 for 2 dof, every node within 1.4σ; p = 1 leaves
-    0.52 at 2.3σ (χ² 7.5), p = 3 fits about as well (χ² 4.7) but bends later."""
+    Measured (docs/bd.md; two states per φ pooled): δ = +0.02 ± 0.14 %, +0.76 ± 0.36 %,
+    +1.15 ± 0.27 % at φ = 0.52, 0.54, 0.56 — the metastable fluid's pressure rising above the
+    analytic equation past freezing, as simulations of equal spheres show (Speedy, J. Phys.
+    Condens. Matter 9, 8591 (1997); Kolafa, Labík & Malijevský, Phys. Chem. Chem. Phys. 6,
+    2335 (2004)). The fit: a = 3.2 ± 0.7, χ² = 1.1 for 2 dof, every node within 0.8σ; p = 1
+    leaves 0.52 at 1.9σ (χ² 5.0), p = 3 fits about as well (χ² 1.3) but bends later. (From
+    the first state per φ alone, the sixth sitting's nodes: a = 4.2 ± 1.4, χ² 3.8.)"""
 
     polydispersity: float
     distribution: str

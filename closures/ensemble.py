@@ -22,9 +22,9 @@ The engine's pressure is low by a relative −k·c_eff, c_eff = √Δτ·Z/6 (th
 displacement over the free-volume gap 6⟨b⟩/Z). Every realisation's bin is corrected as
 Z/(1 − k·c_eff) with its own Δτ and Z (:func:`bias_corrected`); equivalently 1/Z_raw =
 1/Z + (k/6)√Δτ, so k is six times the slope of 1/Z against √Δτ at fixed state. k depends on
-the state (:class:`StepBias`, :data:`BIAS_K_NODES`): 1.32–1.52 in the dense equilibrium
+the state (:class:`StepBias`, :data:`BIAS_K_NODES`): 1.32–1.49 in the dense equilibrium
 fluid (φ = 0.50–0.56, step series Δτ = 5e-5 … 1e-3 of ``benchmarks/bd_poly_pressure.py``,
-the φ = 0.52–0.56 ones the ``bd_dense_eos`` campaign's) and
+the φ = 0.52–0.56 ones the ``bd_dense_eos`` campaign's, two states per φ pooled) and
 1.84–1.96 in the compressed glass (φ = 0.58, 0.61, the adaptive-step series of
 ``benchmarks/bd_jamming_step_bias.py``, refitted in this convention), linear in φ between the
 nodes and held beyond them; measured for S = 0.1 and applied to the equal-sphere (S = 0) runs
@@ -85,21 +85,23 @@ from bulkvisc_common.limits import read_text_limited
 from closures.errors import ClosureInputError
 
 __all__ = ["BIAS_K_NODES", "StepBias", "STEP_BIAS", "BIN_WIDTH", "Run", "Group", "Branch",
-           "read_job", "load_campaign", "bias_corrected", "fit_step_bias", "fit_branch",
+           "read_job", "load_campaign", "bias_corrected", "fit_step_bias", "pool_states",
+           "fit_branch",
            "ensemble_record", "groups_from_record", "ENSEMBLE_FORMAT"]
 
 #: the step-bias coefficient k of the pressure (relative bias −k·c_eff, module docstring) of
 #: the S = 0.1 mixture, measured: (φ, k, standard error), each :func:`fit_step_bias` of runs
-#: at several steps from one state. 0.50: benchmarks/results/bd_poly_pressure.json (N = 500,
-#: τ = 8 at each of Δτ = 1e-4 … 1e-3); 0.52–0.56: benchmarks/results/bd_dense_eos/ (N = 1000,
-#: τ = 40 at each of Δτ = 5e-5 … 5e-4, 50 τ equilibrated); 0.58, 0.61:
+#: at several steps from one state (two independent states pooled by :func:`pool_states` at
+#: 0.52–0.56). 0.50: benchmarks/results/bd_poly_pressure.json (N = 500, τ = 8 at each of
+#: Δτ = 1e-4 … 1e-3); 0.52–0.56: benchmarks/results/bd_dense_eos/ and bd_dense_eos_repeat/
+#: (N = 1000, τ = 40 at each of Δτ = 5e-5 … 5e-4, 50 τ equilibrated); 0.58, 0.61:
 #: benchmarks/results/bd_jamming_step_bias.json (N = 500, compressed states, τ = 2 at
 #: c = 0.025 – 0.1). ``tests/closures/test_cake.py`` refits them from those files.
 BIAS_K_NODES: tuple[tuple[float, float, float], ...] = (
     (0.50, 1.3170, 0.1458),
-    (0.52, 1.3559, 0.0578),
-    (0.54, 1.5235, 0.0712),
-    (0.56, 1.4639, 0.1024),
+    (0.52, 1.4249, 0.0732),
+    (0.54, 1.4756, 0.0543),
+    (0.56, 1.4909, 0.0530),
     (0.5802, 1.8414, 0.1126),
     (0.6101, 1.9563, 0.1412),
 )
@@ -162,6 +164,29 @@ def fit_step_bias(dt: Sequence[float], z: Sequence[float],
     return {"z0": float(1.0 / coef[0]), "z0_err": float(np.sqrt(cov[0, 0]) / coef[0] ** 2),
             "k": float(6.0 * coef[1]), "k_err": float(6.0 * np.sqrt(cov[1, 1])),
             "chi2": chi2, "dof": int(x.size - 2)}
+
+
+def pool_states(fits: Sequence[dict[str, float]]) -> dict[str, float]:
+    """Independent states of one φ (each a :func:`fit_step_bias` result) pooled: Z₀ and k
+    each the inverse-variance weighted mean, its error √(1/Σw) scaled by the Birge factor
+    max(1, √(χ²/dof)) of the states about the mean (state-to-state scatter beyond the fits'
+    errors widens it). One state is returned as it is. Keys ``z0``, ``z0_err``, ``k``,
+    ``k_err``, ``states``, ``z0_chi2``, ``k_chi2`` (of the states about the mean)."""
+    if not fits:
+        raise ClosureInputError("pool_states needs at least one fitted state")
+    out: dict[str, float] = {"states": len(fits)}
+    for key in ("z0", "k"):
+        x = np.array([f[key] for f in fits], float)
+        e = np.array([f[key + "_err"] for f in fits], float)
+        if not np.all(e > 0):
+            raise ClosureInputError(f"pool_states: every {key}_err must be > 0")
+        w = 1.0 / e ** 2
+        m = float(np.sum(w * x) / np.sum(w))
+        chi2 = float(np.sum(w * (x - m) ** 2))
+        birge = max(1.0, float(np.sqrt(chi2 / (x.size - 1)))) if x.size > 1 else 1.0
+        out[key], out[key + "_err"] = m, float(np.sqrt(1.0 / np.sum(w))) * birge
+        out[key + "_chi2"] = chi2
+    return out
 
 
 def bias_corrected(z: np.ndarray, dt: np.ndarray, k: np.ndarray | float) -> np.ndarray:

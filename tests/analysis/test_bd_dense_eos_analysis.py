@@ -96,6 +96,32 @@ def test_a_phi_outside_a_rate_leaves_that_rate_out():
     assert len(dea.compression_at([g], 0.53)) == 1
 
 
+def test_two_states_of_one_phi_are_pooled_and_read_from_two_folders(tmp_path):
+    """Two folders (first and repeat states) are read together and named apart; the pooled
+    node of a φ is the states' inverse-variance mean (equal errors here: the plain mean),
+    Birge-widened when they scatter beyond their errors."""
+    a, b = _point(), _point()
+    b["rows"] = [{**r, "pressure": r["pressure"] * 1.01} for r in b["rows"]]
+    for name, p in (("first", a), ("repeat", b)):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "s.json").write_text(json.dumps({"points": [
+            {k: v for k, v in p.items() if k != "_file"}]}))
+    pts, prov = dea.read_points([tmp_path / "first", tmp_path / "repeat"])
+    assert prov["eos_files"] == ["first/s.json", "repeat/s.json"] and len(pts) == 2
+    rows = [dea.equilibrium_row(p) for p in pts]
+    (q,) = dea.pooled_nodes(rows)
+    z = [r["dt0"]["z"] for r in rows]
+    e = [r["dt0"]["err"] for r in rows]
+    assert q["states"] == 2 and q["z0"] == pytest.approx(np.mean(z), rel=1e-12)
+    chi2 = sum((zi - np.mean(z)) ** 2 / ei**2 for zi, ei in zip(z, e))
+    assert q["z0_chi2"] == pytest.approx(chi2, rel=1e-9) and chi2 > 1
+    w = sum(1 / ei**2 for ei in e)
+    assert q["z0_err"] == pytest.approx(math.sqrt(chi2 / w), rel=1e-9)
+    assert q["dev"] == pytest.approx(q["z0"] / 15.0 - 1, rel=1e-12)
+    with pytest.raises(FileNotFoundError, match="no equilibrium EOS"):
+        dea.read_points([tmp_path / "first", tmp_path / "none"])
+
+
 def test_main_refuses_an_empty_folder(tmp_path, capsys):
     rc = dea.main(["--eos", str(tmp_path), "--out-json", str(tmp_path / "s.json"),
                    "--out-md", str(tmp_path / "s.md"), "--figure", ""])

@@ -114,25 +114,60 @@ def _step_series():
             "points"]:
         if p["polydispersity"] == 0.1 and p["phi"] == 0.5:
             out.append(("bd_poly_pressure", p["phi"], p["rows"]))
-    for f in sorted((ROOT / "benchmarks/results/bd_dense_eos").glob("*.json")):
-        for p in json.loads(f.read_text())["points"]:
-            out.append((f.name, p["phi"], p["rows"]))
+    for folder in ("bd_dense_eos", "bd_dense_eos_repeat"):
+        for f in sorted((ROOT / "benchmarks/results" / folder).glob("*.json")):
+            for p in json.loads(f.read_text())["points"]:
+                out.append((f.name, p["phi"], p["rows"]))
     for p in json.loads((ROOT / "benchmarks/results/bd_jamming_step_bias.json").read_text())[
             "points"]:
         out.append(("bd_jamming_step_bias", p["phi"], p["rows"]))
     return out
 
 
+def _pooled_by_hand(values, errors):
+    """Inverse-variance mean of independent states, its error Birge-scaled (written out here,
+    not through en.pool_states)."""
+    v, e = np.asarray(values, float), np.asarray(errors, float)
+    w = 1 / e**2
+    m = np.sum(w * v) / np.sum(w)
+    birge = max(1.0, np.sqrt(np.sum(w * (v - m) ** 2) / (v.size - 1))) if v.size > 1 else 1.0
+    return float(m), float(np.sqrt(1 / np.sum(w)) * birge)
+
+
+def _series_by_phi(series):
+    by = {}
+    for src, phi, rows in series:
+        by.setdefault(round(phi, 3), []).append((src, phi, rows))
+    return [by[k] for k in sorted(by)]
+
+
+def test_pool_states_is_the_weighted_mean_with_the_states_scatter():
+    fits = [{"z0": 10.0, "z0_err": 0.1, "k": 1.4, "k_err": 0.1},
+            {"z0": 10.5, "z0_err": 0.2, "k": 1.5, "k_err": 0.1}]
+    q = en.pool_states(fits)
+    m, e = _pooled_by_hand([10.0, 10.5], [0.1, 0.2])
+    assert q["z0"] == pytest.approx(10.1, rel=1e-12) and q["z0"] == pytest.approx(m)
+    # χ² = 100·0.01 + 25·0.16 = 5 for 1 dof: the error widens by √5
+    assert q["z0_chi2"] == pytest.approx(5.0) and q["z0_err"] == pytest.approx(e)
+    assert q["z0_err"] == pytest.approx(np.sqrt(1 / 125) * np.sqrt(5))
+    assert q["k"] == pytest.approx(1.45) and q["k_err"] == pytest.approx(0.1 / np.sqrt(2))
+    one = en.pool_states(fits[:1])
+    assert one["z0"] == 10.0 and one["z0_err"] == 0.1 and one["states"] == 1
+    with pytest.raises(ClosureInputError, match="at least one"):
+        en.pool_states([])
+
+
 def test_step_bias_nodes_are_the_committed_step_series():
-    # BIAS_K_NODES are fit_step_bias of the committed series, to the printed digits
-    series = _step_series()
-    assert len(series) == len(en.BIAS_K_NODES)
-    for (src, phi, rows), (x, k, e) in zip(sorted(series, key=lambda s: s[1]),
-                                           en.BIAS_K_NODES):
-        f = _fit_rows(rows)
-        assert x == pytest.approx(phi, abs=5e-3), src
-        assert k == pytest.approx(f["k"], abs=6e-4) and e == pytest.approx(f["k_err"],
-                                                                           abs=6e-4), src
+    # BIAS_K_NODES are fit_step_bias of the committed series (the independent states of one
+    # φ pooled, Birge-scaled), to the printed digits
+    groups = _series_by_phi(_step_series())
+    assert len(groups) == len(en.BIAS_K_NODES)
+    for states, (x, k, e) in zip(groups, en.BIAS_K_NODES):
+        fits = [_fit_rows(rows) for _, _, rows in states]
+        pk, pe = _pooled_by_hand([f["k"] for f in fits], [f["k_err"] for f in fits])
+        src = [s[0] for s in states]
+        assert x == pytest.approx(states[0][1], abs=5e-3), src
+        assert k == pytest.approx(pk, abs=6e-4) and e == pytest.approx(pe, abs=6e-4), src
 
 
 def test_bias_correction_reproduces_the_step_series():
@@ -161,18 +196,21 @@ def test_equation_of_state_nodes_are_the_committed_equilibrium_runs():
     # EOS_CORRECTION_NODES: Z0/Z_BMCSL - 1 of fit_step_bias over each committed dense
     # equilibrium series (bd_dense_eos), to the printed digits; the φ = 0.5 series of
     # bd_poly_pressure, below φ0 where δ = 0, agrees with BMCSL within its error
-    series = [s for s in _step_series() if s[0].startswith("eos_")]
+    groups = _series_by_phi([s for s in _step_series() if s[0].startswith("eos_")])
     (p5,) = [s for s in _step_series() if s[0] == "bd_poly_pressure"]
     f5 = _fit_rows(p5[2])
     assert abs(f5["z0"] - m.bmcsl_pressure(0.5, 0.1)) < f5["z0_err"]
     nodes = ck.EOS_CORRECTION_NODES[0.1]
-    assert len(series) == len(nodes)
-    for (src, phi, rows), (x, d, e) in zip(sorted(series, key=lambda s: s[1]), nodes):
-        f = _fit_rows(rows)
+    assert len(groups) == len(nodes)
+    for states, (x, d, e) in zip(groups, nodes):
+        phi = states[0][1]
+        fits = [_fit_rows(rows) for _, _, rows in states]
+        z0, z0e = _pooled_by_hand([f["z0"] for f in fits], [f["z0_err"] for f in fits])
         pb = float(m.bmcsl_pressure(phi, 0.1))
+        src = [s[0] for s in states]
         assert x == pytest.approx(phi, abs=1e-9), src
-        assert d == pytest.approx(f["z0"] / pb - 1, abs=6e-5), src
-        assert e == pytest.approx(f["z0_err"] / pb, abs=6e-5), src
+        assert d == pytest.approx(z0 / pb - 1, abs=6e-5), src
+        assert e == pytest.approx(z0e / pb, abs=6e-5), src
 
 
 def test_equation_of_state_correction_is_smooth_and_fits_its_nodes():
