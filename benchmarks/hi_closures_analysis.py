@@ -720,7 +720,7 @@ def compression_excess_vs_dilute(entries: list[dict], steps: list[dict]) -> list
 
 def table_6_7_lowest_row_base(steps: list[dict]) -> list[dict]:
     """What Table 6.7's slowest compression (row 0.1, Pe = −0.1(1 − φ)/6: the dilute theory's
-    S there is ≈ 0.04, so the structure is nearly the equilibrium one) leaves for the pair
+    S there is 0.03–0.05, so the structure is nearly the equilibrium one) leaves for the pair
     part under each single-particle normalisation: T6.7 − (4/3)φ (the thesis's κ′∞ − (4/3)ηφ,
     §6.5) and T6.7 − (4/3)φ/(1 − φ) (the runs' fluid-rate single particle), each against
     Table 5.11 and against the hard-sphere equilibrium κ₀ᴴ (the Δτ → 0 fit of

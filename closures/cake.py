@@ -86,9 +86,9 @@ MIN_PI0_RUNS = 4
 #: pressure of :func:`closures.ensemble.fit_step_bias` over runs at four steps from one state,
 #: two independent states per φ pooled by :func:`closures.ensemble.pool_states`
 #: (benchmarks/results/bd_dense_eos/ and bd_dense_eos_repeat/: N = 1000, τ = 40 per step, 50 τ
-#: equilibrated; ``tests/closures/test_cake.py`` refits them from those files). At φ ≤ 0.5 the project's
-#: BD agrees with BMCSL (docs/bd.md: φ 0.3, 0.4, 0.5 at S = 0.1 and 0.2; at 0.5, S = 0.1,
-#: +0.03 ± 0.67 % by the same fit), so δ = 0 there.
+#: equilibrated; ``tests/closures/test_cake.py`` refits them from those files). At φ ≤ 0.5
+#: the project's BD agrees with BMCSL (docs/bd.md: φ 0.3, 0.4, 0.5 at S = 0.1 and 0.2; at
+#: 0.5, S = 0.1, +0.03 ± 0.67 % by the same fit), so δ = 0 there.
 EOS_CORRECTION_NODES: dict[float, tuple[tuple[float, float, float], ...]] = {
     0.1: ((0.52, 0.0002, 0.0014),
           (0.54, 0.0076, 0.0036),

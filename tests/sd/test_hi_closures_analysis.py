@@ -368,7 +368,7 @@ def test_table_6_7_pair_part_is_one_factor_above_the_runs(committed):
     """Table 6.7's slowest row (0.1), in its stated normalisation (− (4/3)φ), leaves a pair
     part that is one φ-independent multiple of the hard-sphere equilibrium κ₀ᴴ over
     φ = 0.1 – 0.5 (measured 1.32 ± 0.04, χ²/dof 0.05), where the dilute theory's excess at
-    that rate (S ≈ 0.04 × g₀) would give 1.05 at φ 0.1 rising to ≈ 1.2 at 0.5; and that one
+    that rate (1 + g₀S, S = 0.03–0.05) would give 1.07 at φ 0.1 rising to 1.18 at 0.5; and that one
     factor on the runs' pair part brings every compression κᴴ (two rates, φ 0.15 – 0.3,
     N 27 and 100) within 1.5σ of Table 6.7, where without it the mean offset is below −1σ.
     The fluid-rate reading (− (4/3)φ/(1 − φ)) is not excluded: its pair part is 0.73 – 1.19
