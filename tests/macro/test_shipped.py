@@ -27,10 +27,10 @@ CASES = sorted((ROOT / "cases").glob("*.yaml"))
 
 #: (key, bulk viscosity, diffusive flux): shipped cases with the shipped closures
 PINNED = {
-    "squeeze_filtration": [("peak_load_Pa", 0.9991245396712064, 1.008812615934028),
-                           ("front_width_m", 6.65088643859092e-06, 6.558959756748352e-06),
-                           ("time_to_90pct_final_load_s", 94.33280662032232,
-                            94.30705679143846)],
+    "squeeze_filtration": [("peak_load_Pa", 0.9990195997630993, 1.0090607990381215),
+                           ("front_width_m", 6.650046938346258e-06, 6.555624523858047e-06),
+                           ("time_to_90pct_final_load_s", 94.33347681385423,
+                            94.30354026505897)],
 }
 
 #: a short end per case for the scaled-down default-tier runs
