@@ -252,7 +252,41 @@ def summarise(folder: Path) -> dict:
                            "headline_tail": HEADLINE_TAIL,
                            "normalisation": "kappa_B/eta = (9/4) phi^2 g0(CS) int C_bar dtau; "
                                             "tau = t 2D/a^2"},
-            "groups": rows}
+            "groups": rows, "steps": step_comparison(rows)}
+
+
+def step_comparison(rows: list[dict]) -> list[dict]:
+    """Per (engine, φ, N) run at two or more steps: each other step's headline κᴮ against the
+    smallest step's — the ratio, the difference in σ (errors combined), and a rank test of
+    the per-run values that does not lean on their scatter being normal (two-sided
+    Mann–Whitney U, scipy.stats.mannwhitneyu; the per-run κᴮ scatter is 20–60 % with long
+    tails, so the σ alone can mislead)."""
+    from scipy.stats import mannwhitneyu
+
+    by = defaultdict(list)
+    for r in rows:
+        by[(r["engine"], r["phi"], r["N"])].append(r)
+    out = []
+    for (eng, phi, n), rs in sorted(by.items()):
+        if len(rs) < 2:
+            continue
+        rs = sorted(rs, key=lambda r: r["dt"])
+        base = rs[0]
+        a = base["tails"][base["headline_tail"]]["per_run"]
+        for r in rs[1:]:
+            b = r["tails"][r["headline_tail"]]["per_run"]
+            p = (float(mannwhitneyu(a, b, alternative="two-sided").pvalue)
+                 if len(a) >= 2 and len(b) >= 2 else None)
+            out.append({"engine": eng, "phi": phi, "N": n, "dt_small": base["dt"],
+                        "dt_large": r["dt"], "runs": [base["runs"], r["runs"]],
+                        "kappa_B_small": [base["kappa_B"], base["kappa_B_err"]],
+                        "kappa_B_large": [r["kappa_B"], r["kappa_B_err"]],
+                        "ratio_large_over_small": r["kappa_B"] / base["kappa_B"],
+                        "sigma_large_minus_small": _sigma(r["kappa_B"], r["kappa_B_err"],
+                                                          base["kappa_B"], base["kappa_B_err"]),
+                        "median_per_run": [float(np.median(a)), float(np.median(b))],
+                        "mann_whitney_p": p})
+    return out
 
 
 def _sigma(v: float, e: float, ref: float, ref_e: float = 0.0) -> float | None:
@@ -305,6 +339,21 @@ def markdown(s: dict) -> str:
                  f"{r['ratio']:.2f}" if ref and r.get("ratio") is not None else "–",
                  f"{r['sigma']:+.1f}σ" if ref and r.get("sigma") is not None else "–"]
         lines.append("| " + " | ".join(cells) + " |")
+    if s.get("steps"):
+        lines += ["", "The step: each larger Δτ's headline κᴮ against the smallest Δτ's at the "
+                  "same φ and N (σ from the two errors; the per-run medians and the two-sided "
+                  "Mann–Whitney p of the per-run values, which does not assume normal scatter):",
+                  "", "| φ | N | Δτ small / large | runs | κᴮ small | κᴮ large | large/small | "
+                  "σ | median per run | Mann–Whitney p |", "|" + "---|" * 10]
+        for c in s["steps"]:
+            sg, mw = c["sigma_large_minus_small"], c["mann_whitney_p"]
+            lines.append(
+                f"| {c['phi']:g} | {c['N']} | {c['dt_small']:g} / {c['dt_large']:g} | "
+                f"{c['runs'][0]} / {c['runs'][1]} | {_f(*c['kappa_B_small'])} | "
+                f"{_f(*c['kappa_B_large'])} | {c['ratio_large_over_small']:.2f} | "
+                f"{'–' if sg is None else f'{sg:+.1f}σ'} | "
+                f"{c['median_per_run'][0]:.3f} / {c['median_per_run'][1]:.3f} | "
+                f"{'–' if mw is None else f'{mw:.3f}'} |")
     return "\n".join(lines) + "\n"
 
 

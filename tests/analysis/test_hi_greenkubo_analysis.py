@@ -156,3 +156,29 @@ def test_template_relaxation_time_and_the_scaled_timescale():
     assert hga.scaled_timescale("pressure", 0.405) == pytest.approx(1.5, rel=1e-3)
     assert hga.scaled_timescale("pressure", 1e-3) == gk.FIT_BOUNDS["timescale"][0]
     assert hga.scaled_timescale("pressure", 10.0) == gk.FIT_BOUNDS["timescale"][1]
+
+
+def test_step_comparison_pairs_the_steps_of_one_phi(tmp_path):
+    """Runs at two steps of one φ give one step row: the larger step's headline κᴮ over the
+    smaller's, the σ of the difference from the two errors, the per-run medians and a
+    two-sided rank-test p (scipy's Mann–Whitney U, recomputed here); a φ run at one step
+    only gives none."""
+    from scipy.stats import mannwhitneyu
+
+    _write_runs(tmp_path, [1, 2, 3])
+    _write_runs(tmp_path, [4, 5, 6], dt=2e-3, suffix="_dt0.002")
+    _write_runs(tmp_path, [7, 8], phi=0.2)
+    s = hga.summarise(tmp_path)
+    (c,) = s["steps"]
+    small, large = (g for g in s["groups"] if g["phi"] == PHI)
+    assert (c["phi"], c["dt_small"], c["dt_large"], c["runs"]) == (PHI, 1e-3, 2e-3, [3, 3])
+    assert c["ratio_large_over_small"] == pytest.approx(large["kappa_B"] / small["kappa_B"])
+    assert c["sigma_large_minus_small"] == pytest.approx(
+        (large["kappa_B"] - small["kappa_B"]) / math.hypot(large["kappa_B_err"],
+                                                           small["kappa_B_err"]))
+    a = small["tails"]["nohi_tau1"]["per_run"]
+    b = large["tails"]["nohi_tau1"]["per_run"]
+    assert c["median_per_run"] == pytest.approx([np.median(a), np.median(b)])
+    assert c["mann_whitney_p"] == pytest.approx(
+        mannwhitneyu(a, b, alternative="two-sided").pvalue)
+    assert "Mann–Whitney" in hga.markdown(s)
