@@ -155,6 +155,8 @@ def test_pool_states_is_the_weighted_mean_with_the_states_scatter():
     assert one["z0"] == 10.0 and one["z0_err"] == 0.1 and one["states"] == 1
     with pytest.raises(ClosureInputError, match="at least one"):
         en.pool_states([])
+    with pytest.raises(ClosureInputError, match="k_err must be > 0"):
+        en.pool_states([{**fits[0], "k_err": 0.0}])
 
 
 def test_step_bias_nodes_are_the_committed_step_series():
