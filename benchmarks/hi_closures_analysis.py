@@ -643,6 +643,25 @@ RESOLVED_BHAT = 1.0 + 5e-5
 EXACT_BHAT = 1.0 + 1e-6
 
 
+def _tables_6_7_and_5_11():
+    """Table 6.7 (κᴴ in compression, single particle included) and Table 5.11 by φ."""
+    from closures import thesis
+
+    t511 = thesis.equilibrium("5.11")
+    return (thesis.asd_compression_kappa_h(interparticle=False),
+            {round(float(p), 3): (float(v), float(e))
+             for p, v, e in zip(t511.phi, t511.value, t511.error)})
+
+
+def _largest_n_step_fits(steps: list[dict]) -> dict[float, dict]:
+    """The ``sampling_step`` row of the largest N at each φ."""
+    best: dict[float, dict] = {}
+    for r in steps:
+        if r["phi"] not in best or r["N"] > best[r["phi"]]["N"]:
+            best[r["phi"]] = r
+    return best
+
+
 def dilute_compression_excess(pe: float, bhat: float = EXACT_BHAT) -> float:
     """(κᴱ(Pe) − κᴱ(0))/κᴱ(0) of the dilute theory with HI (micro.dilute: steady
     compression and linear response, per φ²): the compression-induced rise of the
@@ -668,17 +687,10 @@ def compression_excess_vs_dilute(entries: list[dict], steps: list[dict]) -> list
     given at the exact contact (b/a − 1 = 1e-6) and at the hard core that matches the runs'
     overlap resolution (r = 2 + 1e-4: :data:`RESOLVED_BHAT`), which measures what the
     overlap treatment can do to S."""
-    from closures import thesis
     from closures.models import contact_value
 
-    t67 = thesis.asd_compression_kappa_h(interparticle=False)
-    t511 = thesis.equilibrium("5.11")
-    tab511 = {round(float(p), 3): (float(v), float(e))
-              for p, v, e in zip(t511.phi, t511.value, t511.error)}
-    best = {}
-    for r in steps:
-        if r["phi"] not in best or r["N"] > best[r["phi"]]["N"]:
-            best[r["phi"]] = r
+    t67, tab511 = _tables_6_7_and_5_11()
+    best = _largest_n_step_fits(steps)
     if len(best) < 2:
         return []
     xs = np.array(sorted(best))
@@ -726,16 +738,8 @@ def table_6_7_lowest_row_base(steps: list[dict]) -> list[dict]:
     Table 5.11 and against the hard-sphere equilibrium κ₀ᴴ (the Δτ → 0 fit of
     ``sampling_step``, largest N).  A pair part below the equilibrium one would rule a
     normalisation out (compression only raises κᴴ)."""
-    from closures import thesis
-
-    t67 = thesis.asd_compression_kappa_h(interparticle=False)
-    t511 = thesis.equilibrium("5.11")
-    tab511 = {round(float(p), 3): (float(v), float(e))
-              for p, v, e in zip(t511.phi, t511.value, t511.error)}
-    best = {}
-    for r in steps:
-        if r["phi"] not in best or r["N"] > best[r["phi"]]["N"]:
-            best[r["phi"]] = r
+    t67, tab511 = _tables_6_7_and_5_11()
+    best = _largest_n_step_fits(steps)
     rows = []
     for phi, r in sorted(best.items()):
         low = table_at_row(t67, phi, 0.1)
