@@ -260,7 +260,9 @@ def step_comparison(rows: list[dict]) -> list[dict]:
     smallest step's — the ratio, the difference in σ (errors combined), and a rank test of
     the per-run values that does not lean on their scatter being normal (two-sided
     Mann–Whitney U, scipy.stats.mannwhitneyu; the per-run κᴮ scatter is 20–60 % with long
-    tails, so the σ alone can mislead)."""
+    tails, so the σ alone can mislead).  Beside it the two steps' headline values pooled
+    (inverse-variance mean, its error √(1/Σw)) against Table 5.7 — meaningful where the
+    steps agree, which the row's σ and p say."""
     from scipy.stats import mannwhitneyu
 
     by = defaultdict(list)
@@ -285,7 +287,20 @@ def step_comparison(rows: list[dict]) -> list[dict]:
                         "sigma_large_minus_small": _sigma(r["kappa_B"], r["kappa_B_err"],
                                                           base["kappa_B"], base["kappa_B_err"]),
                         "median_per_run": [float(np.median(a)), float(np.median(b))],
-                        "mann_whitney_p": p})
+                        "mann_whitney_p": p, **_pooled_steps(base, r)})
+    return out
+
+
+def _pooled_steps(a: dict, b: dict) -> dict:
+    """Two groups' headline κᴮ pooled (inverse-variance) and against their Table 5.7."""
+    w = [1.0 / g["kappa_B_err"] ** 2 for g in (a, b)]
+    m = (w[0] * a["kappa_B"] + w[1] * b["kappa_B"]) / sum(w)
+    e = math.sqrt(1.0 / sum(w))
+    out = {"pooled_kappa_B": [m, e], "pooled_relative_err": e / m}
+    ref = a.get("table5_7")
+    if ref:
+        out["pooled_ratio_table5_7"] = m / ref[0]
+        out["pooled_sigma_table5_7"] = _sigma(m, e, *ref)
     return out
 
 
@@ -344,7 +359,8 @@ def markdown(s: dict) -> str:
                   "same φ and N (σ from the two errors; the per-run medians and the two-sided "
                   "Mann–Whitney p of the per-run values, which does not assume normal scatter):",
                   "", "| φ | N | Δτ small / large | runs | κᴮ small | κᴮ large | large/small | "
-                  "σ | median per run | Mann–Whitney p |", "|" + "---|" * 10]
+                  "σ | median per run | Mann–Whitney p | pooled | /Table 5.7 |",
+                  "|" + "---|" * 12]
         for c in s["steps"]:
             sg, mw = c["sigma_large_minus_small"], c["mann_whitney_p"]
             lines.append(
@@ -353,7 +369,10 @@ def markdown(s: dict) -> str:
                 f"{_f(*c['kappa_B_large'])} | {c['ratio_large_over_small']:.2f} | "
                 f"{'–' if sg is None else f'{sg:+.1f}σ'} | "
                 f"{c['median_per_run'][0]:.3f} / {c['median_per_run'][1]:.3f} | "
-                f"{'–' if mw is None else f'{mw:.3f}'} |")
+                f"{'–' if mw is None else f'{mw:.3f}'} | "
+                f"{_f(*c['pooled_kappa_B'])} ({100 * c['pooled_relative_err']:.0f} %) | "
+                + (f"{c['pooled_ratio_table5_7']:.2f} ({c['pooled_sigma_table5_7']:+.1f}σ) |"
+                   if c.get("pooled_ratio_table5_7") is not None else "– |"))
     return "\n".join(lines) + "\n"
 
 

@@ -181,4 +181,9 @@ def test_step_comparison_pairs_the_steps_of_one_phi(tmp_path):
     assert c["median_per_run"] == pytest.approx([np.median(a), np.median(b)])
     assert c["mann_whitney_p"] == pytest.approx(
         mannwhitneyu(a, b, alternative="two-sided").pvalue)
+    # the two steps pooled, inverse-variance, against Table 5.7 at φ = 0.3 (1.4483)
+    w1, w2 = 1 / small["kappa_B_err"] ** 2, 1 / large["kappa_B_err"] ** 2
+    m = (w1 * small["kappa_B"] + w2 * large["kappa_B"]) / (w1 + w2)
+    assert c["pooled_kappa_B"] == pytest.approx([m, (w1 + w2) ** -0.5])
+    assert c["pooled_ratio_table5_7"] == pytest.approx(m / 1.4483, rel=1e-4)
     assert "Mann–Whitney" in hga.markdown(s)
