@@ -38,6 +38,7 @@ tables are interpolated linearly in ln(row) at each run's row at the target φ.
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import json
 import math
@@ -662,19 +663,28 @@ def _largest_n_step_fits(steps: list[dict]) -> dict[float, dict]:
     return best
 
 
+@functools.cache
+def _dilute_kappa_e_at_rest(bhat: float) -> float:
+    """κᴱ(0) per φ² of the dilute theory (linear response), once per b̂."""
+    from micro.dilute.steady import linear_response
+
+    return linear_response(bhat=bhat).kappa_E
+
+
 def dilute_compression_excess(pe: float, bhat: float = EXACT_BHAT) -> float:
     """(κᴱ(Pe) − κᴱ(0))/κᴱ(0) of the dilute theory with HI (micro.dilute: steady
     compression and linear response, per φ²): the compression-induced rise of the
     hydrodynamic bulk viscosity over its equilibrium value, the quantity the thesis's
     Fig. 6.18 scaling (κᴴ − κ′∞)/(κ₀ᴴ g₀(2; φ)) reduces to as φ → 0 (there g₀ → 1 and
     κ₀ᴴ = κᴱ(0)φ²)."""
-    from micro.dilute.steady import linear_response, steady_compression
+    from micro.dilute.steady import steady_compression
 
-    k0 = linear_response(bhat=bhat).kappa_E
+    k0 = _dilute_kappa_e_at_rest(bhat)
     return (steady_compression(pe, bhat=bhat, keep_profile=False).kappa_E - k0) / k0
 
 
-def compression_excess_vs_dilute(entries: list[dict], steps: list[dict]) -> list[dict]:
+def compression_excess_vs_dilute(entries: list[dict], cmp_rows: list[dict],
+                                 steps: list[dict]) -> list[dict]:
     """The compression-induced κᴴ of the runs and of Table 6.7 in the thesis's Fig. 6.18
     scaling, S = (κᴴ − κ′∞)/(κ₀ᴴ g₀(2; φ)), κ′∞ = κ₀ᴴ + (4/3)φ (κᴴ in Table 6.7's
     normalisation), beside the dilute theory's limit of S at the run's Pe.
@@ -686,10 +696,12 @@ def compression_excess_vs_dilute(entries: list[dict], steps: list[dict]) -> list
     κᴴ error and κ₀ᴴ's, propagated (dS/dκ₀ = −(κᴴ − (4/3)φ)/(κ₀²g₀)).  The dilute limit is
     given at the exact contact (b/a − 1 = 1e-6) and at the hard core that matches the runs'
     overlap resolution (r = 2 + 1e-4: :data:`RESOLVED_BHAT`), which measures what the
-    overlap treatment can do to S."""
+    overlap treatment can do to S.  ``entries`` and ``cmp_rows`` are :func:`compression`'s
+    two lists (one per group, in the same order); Table 6.7 at each run's row is taken from
+    ``cmp_rows``."""
     from closures.models import contact_value
 
-    t67, tab511 = _tables_6_7_and_5_11()
+    _, tab511 = _tables_6_7_and_5_11()
     best = _largest_n_step_fits(steps)
     if len(best) < 2:
         return []
@@ -706,7 +718,7 @@ def compression_excess_vs_dilute(entries: list[dict], steps: list[dict]) -> list
 
     dilute = {}
     rows = []
-    for e in entries:
+    for e, c in zip(entries, cmp_rows, strict=True):
         phi, pe = e["phi"], e["pe"]
         if not xs[0] <= phi <= xs[-1]:
             continue
@@ -720,7 +732,7 @@ def compression_excess_vs_dilute(entries: list[dict], steps: list[dict]) -> list
                "kappa0_h_runs_dt0": [k0, k0e], "S_runs": list(s_run),
                "dilute_S": dilute[pe][0], "dilute_S_resolved_gap": dilute[pe][1],
                "runs_over_dilute": s_run[0] / dilute[pe][0]}
-        ref = table_at_row(t67, phi, -6.0 * pe / (1.0 - phi))
+        ref = c.get("kappa_h", {}).get("table")
         t5 = tab511.get(round(phi, 3))
         if ref is not None and t5 is not None:
             s_tab = scaled(ref[0], ref[1], t5[0], t5[1], phi)
@@ -765,29 +777,26 @@ def lowest_row_ratio(base: list[dict]) -> dict | None:
     Table 6.7's stated normalisation (− (4/3)φ); the error is the table's, Birge-scaled."""
     if len(base) < 2:
         return None
-    r = np.array([b["single_4phi_3"]["over_dt0"] for b in base])
-    e = np.array([b["table6_7_row0.1"][1] / b["kappa0_h_dt0"][0] for b in base])
-    w = 1.0 / e**2
-    m = float(np.sum(w * r) / np.sum(w))
-    chi2 = float(np.sum(w * (r - m) ** 2))
-    dof = len(r) - 1
-    return {"mean": m, "err": float(np.sqrt(1.0 / np.sum(w)) * max(1.0, math.sqrt(chi2 / dof))),
-            "chi2_dof": chi2 / dof, "phi": [b["phi"] for b in base]}
+    from bulkvisc_common.stats import inverse_variance_mean
+
+    m, err, chi2_dof = inverse_variance_mean(
+        [b["single_4phi_3"]["over_dt0"] for b in base],
+        [b["table6_7_row0.1"][1] / b["kappa0_h_dt0"][0] for b in base])
+    return {"mean": m, "err": err, "chi2_dof": chi2_dof, "phi": [b["phi"] for b in base]}
 
 
-def compression_with_lowest_row_ratio(entries: list[dict], ratio: dict | None) -> list[dict]:
+def compression_with_lowest_row_ratio(entries: list[dict], cmp_rows: list[dict],
+                                      ratio: dict | None) -> list[dict]:
     """The runs' compression κᴴ with their pair part (κᴴ − (4/3)φ) multiplied by the ratio
-    Table 6.7's slowest row implies (:func:`lowest_row_ratio`), against Table 6.7: whether
-    one φ-independent factor on the pair part accounts for the whole gap."""
+    Table 6.7's slowest row implies (:func:`lowest_row_ratio`), against Table 6.7 at the
+    run's row (from :func:`compression`'s ``cmp_rows``, in the order of ``entries``):
+    whether one φ-independent factor on the pair part accounts for the whole gap."""
     if ratio is None:
         return []
-    from closures import thesis
-
-    t67 = thesis.asd_compression_kappa_h(interparticle=False)
     rows = []
-    for e in entries:
+    for e, c in zip(entries, cmp_rows, strict=True):
         phi = e["phi"]
-        ref = table_at_row(t67, phi, -6.0 * e["pe"] / (1.0 - phi))
+        ref = c.get("kappa_h", {}).get("table")
         if ref is None:
             continue
         pair = e["kappa_h"] - 4.0 / 3.0 * phi
@@ -838,11 +847,11 @@ def summarise(results: Path) -> dict:
         **{"kappa_h_" + k: v for k, v in kh_cmp.items()},
         "compression_vs_tables_6_4_6_7": comp_cmp,
         "compression_kappa_h_excess_vs_dilute": compression_excess_vs_dilute(
-            comp, kh_cmp["sampling_step"]),
+            comp, comp_cmp, kh_cmp["sampling_step"]),
         "table6_7_lowest_row_base": base67,
         "table6_7_lowest_row_ratio": ratio67,
         "compression_kappa_h_with_lowest_row_ratio": compression_with_lowest_row_ratio(
-            comp, ratio67),
+            comp, comp_cmp, ratio67),
         "pooled_highfreq": [
             {"engine": k[0], "phi": k[1], "N": k[2], "min_gap": k[3], "bd_dt": k[4], **v}
             for k, v in pooled.items()],

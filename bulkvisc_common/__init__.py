@@ -30,6 +30,9 @@ progress
 limits
     Estimates of memory and time refused beyond a stated limit (``--force`` lifts it); input
     files read with a size limit.
+stats
+    The one pooling of independent estimates with standard errors: inverse-variance mean,
+    Birge-widened by their scatter.
 
 This package imports none of ``closures``, ``micro`` or ``macro``.
 """

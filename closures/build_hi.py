@@ -68,6 +68,7 @@ import numpy as np
 
 from bulkvisc_common.limits import read_text_limited
 from bulkvisc_common.provenance import provenance
+from bulkvisc_common.stats import inverse_variance_mean
 from closures import join as jn
 from closures import thesis as th
 from closures.backing import Backer, cell_centres
@@ -343,14 +344,8 @@ def _kappa_h_points(summary: dict[str, Any]) -> jn.Scattered:
     phi, val, err, backers = [], [], [], []
     for p in sorted(by_phi):
         rs = by_phi[p]
-        v = np.array([r["kappa_h_pair"] for r in rs], float)
-        e = np.array([r["err"] for r in rs], float)
-        w = 1.0 / e**2
-        mean = float(np.sum(w * v) / np.sum(w))
-        se = float(np.sqrt(1.0 / np.sum(w)))
-        if v.size > 1:
-            chi2 = float(np.sum(w * (v - mean) ** 2) / (v.size - 1))
-            se *= max(1.0, np.sqrt(chi2))
+        mean, se, _ = inverse_variance_mean([r["kappa_h_pair"] for r in rs],
+                                            [r["err"] for r in rs])
         note = ""
         if step is not None:
             c, ce = step.factor(p)

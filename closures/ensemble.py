@@ -82,6 +82,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from bulkvisc_common.limits import read_text_limited
+from bulkvisc_common.stats import inverse_variance_mean
 from closures.errors import ClosureInputError
 
 __all__ = ["BIAS_K_NODES", "StepBias", "STEP_BIAS", "BIN_WIDTH", "Run", "Group", "Branch",
@@ -168,24 +169,20 @@ def fit_step_bias(dt: Sequence[float], z: Sequence[float],
 
 def pool_states(fits: Sequence[dict[str, float]]) -> dict[str, float]:
     """Independent states of one φ (each a :func:`fit_step_bias` result) pooled: Z₀ and k
-    each the inverse-variance weighted mean, its error √(1/Σw) scaled by the Birge factor
-    max(1, √(χ²/dof)) of the states about the mean (state-to-state scatter beyond the fits'
-    errors widens it). One state is returned as it is. Keys ``z0``, ``z0_err``, ``k``,
-    ``k_err``, ``states``, ``z0_chi2``, ``k_chi2`` (of the states about the mean)."""
+    each by :func:`bulkvisc_common.stats.inverse_variance_mean` (weighted mean, its error
+    √(1/Σw) widened by the Birge factor max(1, √(χ²/dof)) of the states about the mean).
+    One state is returned as it is. Keys ``z0``, ``z0_err``, ``k``, ``k_err``, ``states``,
+    ``z0_chi2``, ``k_chi2`` (χ² of the states about the mean)."""
     if not fits:
         raise ClosureInputError("pool_states needs at least one fitted state")
     out: dict[str, float] = {"states": len(fits)}
     for key in ("z0", "k"):
-        x = np.array([f[key] for f in fits], float)
-        e = np.array([f[key + "_err"] for f in fits], float)
-        if not np.all(e > 0):
+        e = [f[key + "_err"] for f in fits]
+        if not all(x > 0 for x in e):
             raise ClosureInputError(f"pool_states: every {key}_err must be > 0")
-        w = 1.0 / e ** 2
-        m = float(np.sum(w * x) / np.sum(w))
-        chi2 = float(np.sum(w * (x - m) ** 2))
-        birge = max(1.0, float(np.sqrt(chi2 / (x.size - 1)))) if x.size > 1 else 1.0
-        out[key], out[key + "_err"] = m, float(np.sqrt(1.0 / np.sum(w))) * birge
-        out[key + "_chi2"] = chi2
+        m, err, chi2_dof = inverse_variance_mean([f[key] for f in fits], e)
+        out[key], out[key + "_err"] = m, err
+        out[key + "_chi2"] = 0.0 if chi2_dof is None else chi2_dof * (len(fits) - 1)
     return out
 
 
