@@ -261,8 +261,8 @@ def step_comparison(rows: list[dict]) -> list[dict]:
     the per-run values that does not lean on their scatter being normal (two-sided
     Mann–Whitney U, scipy.stats.mannwhitneyu; the per-run κᴮ scatter is 20–60 % with long
     tails, so the σ alone can mislead).  Beside it the two steps' headline values pooled
-    (inverse-variance mean, its error √(1/Σw)) against Table 5.7 — meaningful where the
-    steps agree, which the row's σ and p say."""
+    (inverse-variance mean, Birge-widened by their disagreement) against Table 5.7 —
+    meaningful where the steps agree, which the row's σ and p say."""
     from scipy.stats import mannwhitneyu
 
     by = defaultdict(list)
@@ -292,10 +292,12 @@ def step_comparison(rows: list[dict]) -> list[dict]:
 
 
 def _pooled_steps(a: dict, b: dict) -> dict:
-    """Two groups' headline κᴮ pooled (inverse-variance) and against their Table 5.7."""
-    w = [1.0 / g["kappa_B_err"] ** 2 for g in (a, b)]
-    m = (w[0] * a["kappa_B"] + w[1] * b["kappa_B"]) / sum(w)
-    e = math.sqrt(1.0 / sum(w))
+    """Two groups' headline κᴮ pooled (:func:`bulkvisc_common.stats.inverse_variance_mean`:
+    Birge-widened where the steps scatter beyond their errors) and against their Table 5.7."""
+    from bulkvisc_common.stats import inverse_variance_mean
+
+    m, e, _ = inverse_variance_mean([a["kappa_B"], b["kappa_B"]],
+                                    [a["kappa_B_err"], b["kappa_B_err"]])
     out = {"pooled_kappa_B": [m, e], "pooled_relative_err": e / m}
     ref = a.get("table5_7")
     if ref:
