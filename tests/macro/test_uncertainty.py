@@ -41,11 +41,11 @@ def test_propagated_closure_uncertainty_agrees_with_brute_force_tables():
     res = _bench().compare(str(ROOT / "cases" / "squeeze_filtration.yaml"), 0, 1, "fast",
                            overrides={**SMALL, "numerics.rtol": 2e-5})
     # each band that carries >= 5 % of the propagated variance within 20 %. (The φ = 0.5 band
-    # carries 1.6 %: its sensitivity, 3e-6, comes from the cake's κ at φ ≈ 0.52 and
-    # |Pe| ≲ 1e-3, 10 ± 26 since the measured equilibrium fluid, where a +1σ change is 2.6× κ:
+    # carries 1.7 %: its sensitivity, 3e-6, comes from the cake's κ at φ ≈ 0.52 and
+    # |Pe| ≲ 1e-3, 12 ± 23 since the measured equilibrium fluid, where a +1σ change is 2× κ:
     # the file perturbation, interpolated in log κ, and the solver's additive one differ
-    # beyond linear order there; measured −5e-7 against +3e-6. This test passed while that
-    # κ was 49 ± 17.)
+    # beyond linear order there; measured −3.9e-7 against +3.2e-6 on today's bundle. This
+    # test passed while that κ was 49 ± 17.)
     total = sum(b["propagated"] ** 2 for b in res["per_band"])
     for b in res["per_band"]:
         share = b["propagated"] ** 2 / total
