@@ -10,7 +10,9 @@ description: 'Green-Kubo shear viscosity eta_B of the cake mixture (S = 0.1, uni
   data-only integral that stops growing after 2.5 tau (11.3 +- 1.5 to 10 tau), so Table 5.12 at 0.52 carries area the data do not show; equal-sphere runs at 0.45 and 0.50 (s4702, s4703) map where the project
   and the table part. s4621 (phi 0.55, lags to 20 tau) showed the first seeds at 0.55-0.56 unconverged: eta_B cut at 5 tau 47.6 +- 4.9, at 10-20 tau 56.8 +- 7.0, the data-only integral still rising to 64.6
   +- 10.9 at 20 tau. A run counts only where its fit window ends before its longest lag; third seeds at 0.55 and 0.56 (s4622, s4632) with lags to 20 tau. Eighth sitting, last: two 800 tau equal-sphere runs
-  at 0.52 (s4704, s4705; blocks of 80 tau) to test the 2.1 sigma shortfall against Table 5.12 there with longer blocks.'
+  at 0.52 (s4704, s4705; blocks of 80 tau) to test the 2.1 sigma shortfall against Table 5.12 there with longer blocks. Ninth sitting: the S = 0.1 cake nodes rerun at 800 tau (4e6 steps, blocks of 80 tau,
+  lags to 20 tau), two seeds at 0.52, 0.55, 0.56 and one at 0.50 (about 11100 CPU s, 3.1 core-h), because the 800 tau equal-sphere runs at 0.52 gave 1.16x the 400 tau ones; the nodes then pool only the
+  longest runs at each (S, phi).'
 jobs:
 - id: eta_s0.1_phi0.5_N1000_s4600
   command:
@@ -156,3 +158,66 @@ jobs:
   outputs:
   - '{results}/bd_shear_dense/eta_s0_phi0.52_N1000_s4705_tau800.json'
   estimate_cpu_s: 800
+- id: eta_s0.1_phi0.56_N1000_s4633_tau800
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_shear_dense && {python} -m micro bd equilibrium --phi 0.56 --n 1000 --polydispersity 0.1 --steps 4000000 --equilibrate-tau 50 --blocks 10 --max-lag-tau 20 --seed 4633 --json --no-progress
+    > {results}/bd_shear_dense/eta_s0.1_phi0.56_N1000_s4633_tau800.json.tmp && mv {results}/bd_shear_dense/eta_s0.1_phi0.56_N1000_s4633_tau800.json.tmp {results}/bd_shear_dense/eta_s0.1_phi0.56_N1000_s4633_tau800.json
+  outputs:
+  - '{results}/bd_shear_dense/eta_s0.1_phi0.56_N1000_s4633_tau800.json'
+  estimate_cpu_s: 1850
+- id: eta_s0.1_phi0.55_N1000_s4623_tau800
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_shear_dense && {python} -m micro bd equilibrium --phi 0.55 --n 1000 --polydispersity 0.1 --steps 4000000 --equilibrate-tau 50 --blocks 10 --max-lag-tau 20 --seed 4623 --json --no-progress
+    > {results}/bd_shear_dense/eta_s0.1_phi0.55_N1000_s4623_tau800.json.tmp && mv {results}/bd_shear_dense/eta_s0.1_phi0.55_N1000_s4623_tau800.json.tmp {results}/bd_shear_dense/eta_s0.1_phi0.55_N1000_s4623_tau800.json
+  outputs:
+  - '{results}/bd_shear_dense/eta_s0.1_phi0.55_N1000_s4623_tau800.json'
+  estimate_cpu_s: 1700
+- id: eta_s0.1_phi0.52_N1000_s4612_tau800
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_shear_dense && {python} -m micro bd equilibrium --phi 0.52 --n 1000 --polydispersity 0.1 --steps 4000000 --equilibrate-tau 50 --blocks 10 --max-lag-tau 20 --seed 4612 --json --no-progress
+    > {results}/bd_shear_dense/eta_s0.1_phi0.52_N1000_s4612_tau800.json.tmp && mv {results}/bd_shear_dense/eta_s0.1_phi0.52_N1000_s4612_tau800.json.tmp {results}/bd_shear_dense/eta_s0.1_phi0.52_N1000_s4612_tau800.json
+  outputs:
+  - '{results}/bd_shear_dense/eta_s0.1_phi0.52_N1000_s4612_tau800.json'
+  estimate_cpu_s: 1400
+- id: eta_s0.1_phi0.5_N1000_s4602_tau800
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_shear_dense && {python} -m micro bd equilibrium --phi 0.5 --n 1000 --polydispersity 0.1 --steps 4000000 --equilibrate-tau 50 --blocks 10 --max-lag-tau 20 --seed 4602 --json --no-progress
+    > {results}/bd_shear_dense/eta_s0.1_phi0.5_N1000_s4602_tau800.json.tmp && mv {results}/bd_shear_dense/eta_s0.1_phi0.5_N1000_s4602_tau800.json.tmp {results}/bd_shear_dense/eta_s0.1_phi0.5_N1000_s4602_tau800.json
+  outputs:
+  - '{results}/bd_shear_dense/eta_s0.1_phi0.5_N1000_s4602_tau800.json'
+  estimate_cpu_s: 1200
+- id: eta_s0.1_phi0.56_N1000_s4634_tau800
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_shear_dense && {python} -m micro bd equilibrium --phi 0.56 --n 1000 --polydispersity 0.1 --steps 4000000 --equilibrate-tau 50 --blocks 10 --max-lag-tau 20 --seed 4634 --json --no-progress
+    > {results}/bd_shear_dense/eta_s0.1_phi0.56_N1000_s4634_tau800.json.tmp && mv {results}/bd_shear_dense/eta_s0.1_phi0.56_N1000_s4634_tau800.json.tmp {results}/bd_shear_dense/eta_s0.1_phi0.56_N1000_s4634_tau800.json
+  outputs:
+  - '{results}/bd_shear_dense/eta_s0.1_phi0.56_N1000_s4634_tau800.json'
+  estimate_cpu_s: 1850
+- id: eta_s0.1_phi0.55_N1000_s4624_tau800
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_shear_dense && {python} -m micro bd equilibrium --phi 0.55 --n 1000 --polydispersity 0.1 --steps 4000000 --equilibrate-tau 50 --blocks 10 --max-lag-tau 20 --seed 4624 --json --no-progress
+    > {results}/bd_shear_dense/eta_s0.1_phi0.55_N1000_s4624_tau800.json.tmp && mv {results}/bd_shear_dense/eta_s0.1_phi0.55_N1000_s4624_tau800.json.tmp {results}/bd_shear_dense/eta_s0.1_phi0.55_N1000_s4624_tau800.json
+  outputs:
+  - '{results}/bd_shear_dense/eta_s0.1_phi0.55_N1000_s4624_tau800.json'
+  estimate_cpu_s: 1700
+- id: eta_s0.1_phi0.52_N1000_s4613_tau800
+  command:
+  - bash
+  - -c
+  - mkdir -p {results}/bd_shear_dense && {python} -m micro bd equilibrium --phi 0.52 --n 1000 --polydispersity 0.1 --steps 4000000 --equilibrate-tau 50 --blocks 10 --max-lag-tau 20 --seed 4613 --json --no-progress
+    > {results}/bd_shear_dense/eta_s0.1_phi0.52_N1000_s4613_tau800.json.tmp && mv {results}/bd_shear_dense/eta_s0.1_phi0.52_N1000_s4613_tau800.json.tmp {results}/bd_shear_dense/eta_s0.1_phi0.52_N1000_s4613_tau800.json
+  outputs:
+  - '{results}/bd_shear_dense/eta_s0.1_phi0.52_N1000_s4613_tau800.json'
+  estimate_cpu_s: 1400
