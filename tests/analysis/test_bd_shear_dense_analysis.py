@@ -21,8 +21,8 @@ from closures.table import ClosureTable  # noqa: E402
 
 def _run(folder: Path, name: str, phi: float, s: float, seed: int, eta: float, err: float,
          crystallised: bool = False, conv: dict | None = None,
-         window: tuple[float, float] = (0.5, 2.0)) -> None:
-    d = {"phi": phi, "n": 1000, "seed": seed, "production_tau": 400.0, "blocks": 10,
+         window: tuple[float, float] = (0.5, 2.0), production_tau: float = 400.0) -> None:
+    d = {"phi": phi, "n": 1000, "seed": seed, "production_tau": production_tau, "blocks": 10,
          "eta_B": eta, "eta_B_err": err, "crystallised": crystallised, "q6": 0.03,
          "gk_shear": {"window": list(window), "data_part": 0.9 * eta / 2.25,
                       "integral": eta / 2.25},
@@ -60,6 +60,29 @@ def test_pooling_table_ratio_and_what_is_left_out(tmp_path):
     assert p1["tail_systematic"] is None  # no run kept lags to 10 τ
     assert s["nodes"] == [[0.52, 14.4, round(math.sqrt(0.8), 3)]]
     assert s["equal_sphere_check"] == [p0]
+
+
+def test_shorter_runs_are_superseded_by_the_longest_converged_ones(tmp_path):
+    """At one (S, φ) only the runs of the longest production are pooled; a long run that is
+    not converged does not supersede anything, and other φ keep their own longest runs."""
+    _run(tmp_path, "a.json", 0.52, 0.1, 1, 12.0, 0.5)
+    _run(tmp_path, "b.json", 0.52, 0.1, 2, 11.0, 0.5)
+    _run(tmp_path, "c.json", 0.52, 0.1, 3, 15.0, 1.0, production_tau=800.0)
+    _run(tmp_path, "d.json", 0.52, 0.1, 4, 17.0, 1.0, production_tau=800.0)
+    # a cut 1600 τ run at 0.55 leaves the 400 τ run there in the pool
+    _run(tmp_path, "e.json", 0.55, 0.1, 5, 40.0, 5.0)
+    _run(tmp_path, "f.json", 0.55, 0.1, 6, 30.0, 1.0, production_tau=1600.0,
+         window=(1.25, 5.0))
+    s = sda.summary(tmp_path)
+    p52, p55 = s["pooled"]
+    assert p52["seeds"] == [3, 4] and p52["eta_B"] == pytest.approx(16.0, rel=1e-12)
+    assert [(x["file"], x["why"].split(":")[0]) for x in p52["left_out"]] == [
+        ("a.json", "superseded"), ("b.json", "superseded")]
+    assert "400 tau run, runs of 800 tau exist" in p52["left_out"][0]["why"]
+    assert p55["seeds"] == [5] and p55["eta_B"] == 40.0
+    assert "not converged" in p55["left_out"][0]["why"]
+    md = sda.markdown(s)
+    assert "| c.json | 15.00 | 1.00 | 800 | 0.50–2.00 |" in md
 
 
 def test_lag_convergence_is_carried_and_tabulated(tmp_path):
