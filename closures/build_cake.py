@@ -216,23 +216,25 @@ def kappa_table(cake: ck.CakeSet, fluid_table: ClosureTable, rec: dict[str, Any]
 #: Green–Kubo ηᴮ/η of the cake mixture measured by the project's BD in the dense fluid, per
 #: polydispersity S (uniform diameters): (φ, ηᴮ/η, standard error), the converged runs of one
 #: φ pooled by :func:`bulkvisc_common.stats.inverse_variance_mean`, the error widened by the
-#: tail-model systematic (benchmarks/results/bd_shear_dense/, N = 1000, 400 τ a run after
-#: 50 τ of equilibration, Δτ = 2e-4; ``benchmarks/bd_shear_dense_analysis.py``, whose summary
-#: and these nodes ``tests/analysis/test_bd_shear_dense_analysis.py`` recomputes from the
-#: runs). The same protocol on equal spheres is the check against Table 5.12: 0.87 ± 0.11 and
-#: 0.96 ± 0.06 of it at φ 0.45, 0.50; at 0.52 the 400 τ runs give 0.72–0.80 and 800 τ runs
-#: 0.83–0.93 (docs/bd.md), so these 400 τ nodes are probably low by ~15 % at φ ≥ 0.52, inside
-#: their errors. Below the first node the equal-sphere Table 5.12 stands in for the mixture,
-#: which equals the equal spheres within errors at φ 0.50–0.52.
+#: tail-model systematic (benchmarks/results/bd_shear_dense/, N = 1000, after 50 τ of
+#: equilibration, Δτ = 2e-4; the longest runs at each φ, 800 τ at 0.52–0.56 and 400 τ at
+#: 0.50; ``benchmarks/bd_shear_dense_analysis.py``, whose summary and these nodes
+#: ``tests/analysis/test_bd_shear_dense_analysis.py`` recomputes from the runs). The same
+#: protocol on equal spheres is the check against Table 5.12: 0.87 ± 0.11 and 0.96 ± 0.06 of
+#: it at φ 0.45, 0.50 (400 τ) and 0.87 ± 0.08 at 0.52 (800 τ; the 400 τ runs there gave
+#: 0.72–0.80, so shorter runs are superseded). For the mixture the 800 τ runs equal the 400 τ
+#: ones at 0.52 and 0.56 and are 1.21× them at 0.55. Below the first node the equal-sphere
+#: Table 5.12 stands in for the mixture, which equals the equal spheres within errors at
+#: φ 0.50–0.52.
 CAKE_ETA_B_NODES: dict[float, tuple[tuple[float, float, float], ...]] = {
     0.1: ((0.5, 8.742, 0.92),
-          (0.52, 14.61, 2.276),
-          (0.55, 41.211, 10.153),
-          (0.56, 86.364, 18.422)),
+          (0.52, 14.496, 0.621),
+          (0.55, 49.864, 2.804),
+          (0.56, 84.505, 11.133)),
 }
 #: where the nodes come from (for the provenance and the backing map)
 CAKE_ETA_B_SOURCE = ("project BD Green-Kubo eta_B of the S = {s:g} mixture (bd_shear_dense, "
-                     "N = 1000, 400 tau a run)")
+                     "N = 1000, 800 tau a run at phi 0.52-0.56, 400 tau at 0.50)")
 
 
 def cake_eta_points(eb: jn.Scattered, eb_rec: dict[str, Any], polydispersity: float

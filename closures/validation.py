@@ -484,10 +484,10 @@ CHECKS: list[Check] = [
     Check("default-shear/5.12", f"{_D} η_p (shear_viscosity), φ < 0.5", "ηᴮ/η", "5.12",
           WithinErrors(1.0), _default_shear(False), "the table passes through Table 5.12"),
     Check("default-shear-dense/5.12", f"{_D} η_p, φ ≥ 0.5 (project BD, S = 0.1)", "ηᴮ/η",
-          "5.12", Pinned(-0.2105, -0.3094, band=0.005), _default_shear(True),
-          "the S = 0.1 mixture's own BD (bd_shear_dense, 400 τ runs) against the equal-sphere "
-          "table; the same protocol on equal spheres gives 0.96 ± 0.06 of it at φ 0.50 and "
-          "0.72–0.80 at 0.52, 800 τ runs 0.83–0.93 there (docs/bd.md)"),
+          "5.12", Pinned(-0.1635, -0.2167, band=0.005), _default_shear(True),
+          "the S = 0.1 mixture's own BD (bd_shear_dense, 800 τ runs at 0.52–0.56) against the "
+          "equal-sphere table; the same protocol on equal spheres gives 0.96 ± 0.06 of it at "
+          "φ 0.50 and 0.87 ± 0.08 at 0.52 (docs/bd.md)"),
     Check("brownian-shear-nohi/5.12", "brownian-shear-nohi", "ηᴮ/η", "5.12",
           Pinned(+1.0211, +2.2702, band=0.005), _shear_model("brownian-shear-nohi")),
     Check("scaled-shear-nohi/5.12", "scaled-shear-nohi", "η_p/η (vs the no-HI ηᴮ)", "5.12",
