@@ -108,7 +108,8 @@ def load_runs(folder: Path = RUNS) -> list[dict]:
 
 def pooled(runs: list[dict], table: dict[float, tuple[float, float]]) -> list[dict]:
     """Per (S, φ): the runs' ηᴮ pooled (inverse-variance, Birge-widened), against Table 5.12
-    where the table has that φ.  Left out (``left_out``, with the reason): crystallised runs
+    where the table has that φ.  Left out (``left_out``: the file, a ``reason`` code —
+    ``crystallised``, ``not-converged``, ``superseded`` — and ``why`` in words): crystallised runs
     (not a fluid value), runs whose fit window ends at their longest lag (``converged``
     false: the integral was cut before the data turned into noise, so it is low) and runs
     shorter than the longest converged runs at that (S, φ) (superseded: at φ 0.52 the equal
@@ -120,20 +121,22 @@ def pooled(runs: list[dict], table: dict[float, tuple[float, float]]) -> list[di
     left: dict[tuple[float, float], list[dict]] = {}
     for r in runs:
         key = (r["polydispersity"], r["phi"])
-        why = ("crystallised" if r["crystallised"] else None) or (
-            None if r["converged"] else f"fit window ends at the longest lag kept "
-                                        f"({r['max_lag_tau']:g} tau): not converged")
-        if why:
-            left.setdefault(key, []).append({"file": r["file"], "why": why})
+        if r["crystallised"]:
+            left.setdefault(key, []).append(
+                {"file": r["file"], "reason": "crystallised", "why": "crystallised"})
+        elif not r["converged"]:
+            left.setdefault(key, []).append(
+                {"file": r["file"], "reason": "not-converged",
+                 "why": f"fit window ends at the longest lag kept ({r['max_lag_tau']:g} tau): "
+                        f"not converged"})
         else:
             groups.setdefault(key, []).append(r)
     for key, rs in groups.items():
         longest = max(r["production_tau"] for r in rs)
-        for r in rs:
-            if r["production_tau"] < longest:
-                left.setdefault(key, []).append(
-                    {"file": r["file"], "why": f"superseded: {r['production_tau']:g} tau run, "
-                                               f"runs of {longest:g} tau exist"})
+        left.setdefault(key, []).extend(
+            {"file": r["file"], "reason": "superseded",
+             "why": f"superseded: {r['production_tau']:g} tau run, runs of {longest:g} tau exist"}
+            for r in rs if r["production_tau"] < longest)
         groups[key] = [r for r in rs if r["production_tau"] == longest]
     out = []
     for (s, phi), rs in sorted(groups.items()):
@@ -262,7 +265,7 @@ def figure(s: dict, path: Path) -> Path:
                     [r["eta_B_err"] for r in cut], fmt="o", mfc="none", color="C1", capsize=3,
                     label="S = 0.1 runs cut at 5 τ (not converged, not pooled)")
     sup = {x["file"] for q in s["pooled"] for x in q["left_out"]
-           if x["why"].startswith("superseded")}
+           if x["reason"] == "superseded"}
     sup_runs = [r for r in s["runs"] if r["file"] in sup]
     if sup_runs:
         ax.errorbar([r["phi"] - 0.002 for r in sup_runs], [r["eta_B"] for r in sup_runs],
