@@ -13,9 +13,15 @@ uniform lag grid (τ in a²/2D).  Outputs (temporary name, then rename):
 
 Method, per (engine, φ, N, Δτ):
 
-* the runs' curves are averaged with equal weights (the campaign's runs have equal length;
-  a group of unequal lengths is refused), the per-lag error from the runs' block errors
-  combined (fit weights and the automatic window only);
+* the groups are (engine, φ, N, Δτ, run length T): runs of another length are their own
+  group, because the bias below depends on T;
+* each run's curve is moved from its own mean pressure to the group's pooled mean
+  (:func:`corrected_curves`, :func:`micro.analysis.greenkubo.run_mean_shifts`): about its
+  own mean every lag of a run of length T is low by Var(x̄_r) ≈ 2I/T, which at T = 20 is
+  0.05–0.35 in C̄ against C̄ ≈ 0.2–1 in the tail-fit window (measured, tenth sitting);
+  the uncorrected headline is kept beside the corrected one;
+* the runs' curves are averaged with equal weights, the per-lag error from the runs' block
+  errors combined (fit weights and the automatic window only);
 * κᴮ/η = (9/4)φ²g₀ ∫₀^∞ C̄ᴾ dτ (eq. 5.7 in the scaled form of
   :mod:`micro.analysis.greenkubo`; g₀ Carnahan–Starling): the data integrated to τ_b (the lag
   where the pooled curve turns into noise, :func:`micro.analysis.greenkubo.choose_window`)
@@ -39,7 +45,10 @@ Method, per (engine, φ, N, Δτ):
   a factor of a few, so a σ in the table is a guide, not a test.
 
 The pressure relaxes slowly (Table 5.5: τ_κ(200) ≈ 10 at φ = 0.1), so the tail beyond τ_b
-holds a large share of the integral; ``tail_fraction`` says how large.
+holds a large share of the integral; ``tail_fraction`` says how large.  Two checks of the
+tail models need no tail model (:func:`tail_checks`): the data integrated to the lags
+beyond τ_b that the runs still reach, and Helfand's form T·Var(x̄_r)/2 of the runs' mean
+pressures, ∫₀^T(1 − t/T)C̄, each against what every model predicts for it.
 """
 
 from __future__ import annotations
@@ -63,19 +72,25 @@ if str(ROOT) not in sys.path:  # run as a script from anywhere
 from micro.analysis.greenkubo import (  # noqa: E402
     CURVES,
     FIT_BOUNDS,
+    _tail_integral,
     choose_window,
     green_kubo_tail,
+    helfand_integral,
+    run_mean_shifts,
     trapezoid_from_zero,
+    triangle_integral,
 )
 from micro.bd.engine import carnahan_starling_g0  # noqa: E402
 
-DEFAULT_RESULTS = HERE / "results" / "hi_greenkubo"
+#: the campaigns' folders: hi_greenkubo (and hi_greenkubo_step), τ = 20 a run with lags to
+#: 2; hi_greenkubo_lag, τ = 80 a run with lags to 8
+DEFAULT_RESULTS = (HERE / "results" / "hi_greenkubo", HERE / "results" / "hi_greenkubo_lag")
 DEFAULT_JSON = HERE / "results" / "hi_greenkubo_summary.json"
 DEFAULT_MD = HERE / "results" / "hi_greenkubo_summary.md"
 DEFAULT_FIGURE = HERE / "results" / "hi_greenkubo.png"
 #: run files: ``{engine}_gk_phi{φ}_N{N}_s{seed}[_dt{Δτ}].json`` (the step is read from the file;
 #: the suffix only tells the eye a non-default step)
-_FILE = re.compile(r"^(sd|asd)_gk_phi([0-9.]+)_N(\d+)_s(\d+)(?:_dt([0-9.eE+-]+))?\.json$")
+_FILE = re.compile(r"^(sd|asd)_gk(?:lag)?_phi([0-9.]+)_N(\d+)_s(\d+)(?:_dt([0-9.eE+-]+))?\.json$")
 #: the tails: (name in the summary, template curve, time scale: None = fitted with the
 #: amplitude, "tau_kappa" = matched to the data's τ_κ(1), a number = fixed)
 TAILS = (("nohi_tau1", "pressure", "tau_kappa"), ("nohi", "pressure", None),
@@ -87,12 +102,21 @@ HEADLINE_TAIL = "nohi_tau1"
 TAU_KAPPA_LIMIT = 1.0
 
 
-def read_runs(folder: Path) -> tuple[list[dict], dict]:
-    """The campaign's run records (with their curves) and the provenance of the set: sha256
-    over the sorted file names, each followed by its bytes."""
-    if not folder.is_dir():
-        raise FileNotFoundError(f"--results {folder}: not a folder")
-    files = sorted(p for p in folder.iterdir() if _FILE.match(p.name))
+def default_results() -> list[Path]:
+    """The folders of :data:`DEFAULT_RESULTS` that exist (a campaign's folder appears with
+    its first committed run)."""
+    return [f for f in DEFAULT_RESULTS if f.is_dir()] or [DEFAULT_RESULTS[0]]
+
+
+def read_runs(folders) -> tuple[list[dict], dict]:
+    """The campaigns' run records (with their curves) from one folder or several, and the
+    provenance of the set: sha256 over the sorted file names, each followed by its bytes."""
+    folders = [Path(folders)] if isinstance(folders, (str, Path)) else [Path(f) for f in folders]
+    for folder in folders:
+        if not folder.is_dir():
+            raise FileNotFoundError(f"--results {folder}: not a folder")
+    files = sorted((p for folder in folders for p in folder.iterdir() if _FILE.match(p.name)),
+                   key=lambda p: p.name)
     h = hashlib.sha256()
     runs = []
     for p in files:
@@ -157,46 +181,134 @@ def scaled_timescale(curve: str, tau_kappa_1: float) -> float:
     return float(min(max(tau_kappa_1 / template_tau_kappa(curve, 1.0), lo), hi))
 
 
-def kappa_b_group(phi: float, runs: list[dict]) -> dict:
-    """κᴮ/η of one group with each tail (module docstring)."""
-    lag, cm, ce, curves = pooled_curve(runs)
+def corrected_curves(runs: list[dict]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                                  np.ndarray]:
+    """(lag, pooled C̄, per-lag error, per-run curves, per-run shifts) with each run's curve
+    moved from its own mean to the group's pooled mean
+    (:func:`micro.analysis.greenkubo.run_mean_shifts`: + N(x̄_r − x̄)²/(φg₀) at every lag,
+    which removes the −2I/T bias of a run of length T).  One run: no shift (zeros)."""
+    lag, _, ce, curves = pooled_curve(runs)
+    phi, n = float(runs[0]["phi"]), int(runs[0]["n"])
+    scale = n / (phi * float(carnahan_starling_g0(phi)))
+    if len(runs) > 1:
+        shifts = run_mean_shifts([r["pressure"] for r in runs], scale)
+    else:
+        shifts = np.zeros(1)
+    curves = curves + shifts[:, None]
+    return lag, curves.mean(axis=0), ce, curves, shifts
+
+
+def _tails(phi: float, lag, cm, ce, curves, n_runs: int, runs: list[dict]) -> tuple[dict, tuple]:
+    """Each tail of :data:`TAILS` on one pooled curve; and the window."""
     pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
     window = choose_window(lag, cm, ce)
-    out = {"window": list(window), "prefactor": pref, "tails": {}}
     tk_data = tau_kappa(lag, cm)
+    out = {}
     for name, curve, fix_s in TAILS:
         if fix_s == "tau_kappa":
             if tk_data is None:
                 continue
             fix_s = scaled_timescale(curve, tk_data)
         g = green_kubo_tail(lag, cm, ce, curve, window,
-                            block_cbar=curves if len(runs) > 1 else None,
+                            block_cbar=curves if n_runs > 1 else None,
                             fix_timescale=fix_s)
         err = g.integral_err
         err_kind = "run scatter"
-        if len(runs) == 1:  # one run: its own block error (the runs' field is fixed-s, no-HI)
+        if n_runs == 1:  # one run: its own block error (the runs' field is fixed-s, no-HI)
             err = (runs[0].get("kappa_B_err") or math.nan) / pref
             err_kind = "block error of one run"
-        out["tails"][name] = {
+        out[name] = {
             "kappa_B": pref * g.integral, "kappa_B_err": pref * err, "error_from": err_kind,
-            "error_dof": len(runs) - 1 if len(runs) > 1 else None,
-            "amplitude": g.amplitude, "timescale": g.timescale,
+            "error_dof": n_runs - 1 if n_runs > 1 else None,
+            "amplitude": g.amplitude, "timescale": g.timescale, "curve": curve,
+            "tail_start": g.window[1],
             "timescale_at_bound": any(abs(math.log(g.timescale / b)) < 1e-3
                                       for b in FIT_BOUNDS["timescale"]),
             "tail_fraction": g.tail_part / g.integral if g.integral else None,
             "per_run": [pref * v for v in g.block_integrals]}
-    vals = [t["kappa_B"] for t in out["tails"].values()]
+    return out, window
+
+
+def _model_integral_to(lag, cm, tail: dict, L: float) -> float:
+    """∫₀^L of a tail model: the pooled data to its τ_b, then A·f(τ/s) from τ_b to L."""
+    dt = float(lag[1] - lag[0])
+    tb = tail["tail_start"]
+    if L <= tb:
+        return trapezoid_from_zero(cm, dt, int(round(L / dt)))
+    a, s, curve = tail["amplitude"], tail["timescale"], tail["curve"]
+    return (trapezoid_from_zero(cm, dt, int(round(tb / dt)))
+            + a * s * (_tail_integral(curve, tb / s) - _tail_integral(curve, L / s)))
+
+
+def tail_checks(phi: float, runs: list[dict], lag, cm, curves, tails: dict) -> dict:
+    """The checks of the tail models that need no tail model (tenth sitting):
+
+    * ``lag_integrals``: the corrected data integrated to lags L (0.5 … the largest kept),
+      the error from the scatter of the runs' integrals, against each model's ∫₀^L
+      (the data to its τ_b plus its fitted tail to L) in σ: a model whose tail is too heavy
+      or too light shows at the lags beyond τ_b that the data still reach;
+    * ``helfand``: T·Var(x̄_r)/2 of the runs' mean pressures, ∫₀^T (1 − t/T)C̄ with no tail
+      model at all (:func:`micro.analysis.greenkubo.helfand_integral`), against each
+      model's triangle-weighted integral (:func:`micro.analysis.greenkubo.triangle_integral`).
+
+    In κᴮ/η units ((9/4)φ²g₀ × the integral)."""
+    pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
+    dt = float(lag[1] - lag[0])
+    n_runs = len(runs)
+    out: dict = {"lag_integrals": [], "helfand": None}
+    for L in (0.5, 1.0, 2.0, 4.0, 8.0):
+        k = int(round(L / dt))
+        if k >= lag.size:
+            break
+        per = np.array([trapezoid_from_zero(c, dt, k) for c in curves]) * pref
+        err = float(per.std(ddof=1) / math.sqrt(n_runs)) if n_runs > 1 else None
+        row = {"L": L, "data": float(per.mean()), "data_err": err, "models": {}}
+        for name, t in tails.items():
+            m = pref * _model_integral_to(lag, cm, t, L)
+            row["models"][name] = {"value": m, "sigma": (m - row["data"]) / err
+                                   if err else None, "beyond_tail_start": L > t["tail_start"]}
+        out["lag_integrals"].append(row)
+    if n_runs > 1:
+        T = float(runs[0]["production_tau"])
+        n = int(runs[0]["n"])
+        scale = n / (phi * float(carnahan_starling_g0(phi)))
+        val, err = helfand_integral([r["pressure"] for r in runs], T, scale)
+        h = {"T": T, "value": pref * val, "err": pref * err, "dof": n_runs - 1, "models": {}}
+        for name, t in tails.items():
+            m = pref * triangle_integral(lag, cm, T, (t["amplitude"], t["timescale"],
+                                                      t["tail_start"]), t["curve"])
+            h["models"][name] = {"value": m, "sigma": (m - h["value"]) / h["err"]}
+        out["helfand"] = h
+    return out
+
+
+def kappa_b_group(phi: float, runs: list[dict]) -> dict:
+    """κᴮ/η of one group with each tail (module docstring), from the curves corrected to the
+    group's mean (:func:`corrected_curves`); the uncorrected headline beside it, and the
+    tail-model-free checks (:func:`tail_checks`)."""
+    lag, cm, ce, curves, shifts = corrected_curves(runs)
+    pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
+    tails, window = _tails(phi, lag, cm, ce, curves, len(runs), runs)
+    out = {"window": list(window), "prefactor": pref, "tails": tails,
+           "mean_shift": float(shifts.mean()), "mean_corrected": len(runs) > 1}
+    _, cm_raw, _, raw = pooled_curve(runs)
+    raw_tails, _ = _tails(phi, lag, cm_raw, ce, raw, len(runs), runs)
+    if HEADLINE_TAIL in raw_tails:
+        out["uncorrected"] = {k: raw_tails[HEADLINE_TAIL][k] for k in ("kappa_B", "kappa_B_err")}
+    vals = [t["kappa_B"] for t in tails.values()]
     out["tail_model_spread"] = float(max(vals) - min(vals))
+    tk_data = tau_kappa(lag, cm)
     if tk_data is not None:
         per = [tau_kappa(lag, c) for c in curves]
         out["tau_kappa_1"] = [float(np.mean(per)),
                               float(np.std(per, ddof=1) / math.sqrt(len(per)))
                               if len(per) > 1 else None]
         out["tau_kappa_1_per_run"] = per
+    out["checks"] = tail_checks(phi, runs, lag, cm, curves, tails)
     return out
 
 
-def summarise(folder: Path) -> dict:
+def summarise(folders) -> dict:
     """The summary: provenance; groups [{engine, phi, N, dt, runs, tau_total, pressure,
     pressure_err, table5_2, kappa_B (headline tail), kappa_B_err, tails, table5_7, sigma,
     ratio}]."""
@@ -204,7 +316,7 @@ def summarise(folder: Path) -> dict:
     from closures.errors import ClosureInputError
     from closures.thesis import equilibrium, read_columns
 
-    runs, prov = read_runs(folder)
+    runs, prov = read_runs(folders)
     t52, t57, t59 = equilibrium("5.2"), equilibrium("5.7"), equilibrium("5.9")
     t55 = read_columns("5.5")  # relaxation times: not a (value, error) table
 
@@ -216,11 +328,13 @@ def summarise(folder: Path) -> dict:
 
     groups = defaultdict(list)
     for r in runs:
-        groups[(r["_engine"], round(float(r["phi"]), 4), int(r["n"]), float(r["dt"]))].append(r)
+        groups[(r["_engine"], round(float(r["phi"]), 4), int(r["n"]), float(r["dt"]),
+                float(r["production_tau"]))].append(r)
     rows = []
-    for (eng, phi, n, dt), rs in sorted(groups.items()):
+    for (eng, phi, n, dt, run_tau), rs in sorted(groups.items()):
         p = np.array([r["pressure"] for r in rs])
-        row = {"engine": eng, "phi": phi, "N": n, "dt": dt, "runs": len(rs),
+        row = {"engine": eng, "phi": phi, "N": n, "dt": dt, "run_tau": run_tau,
+               "runs": len(rs),
                "files": [r["_file"] for r in rs],
                "tau_total": float(sum(r["production_tau"] for r in rs)),
                "wall_s_per_tau": float(sum(r["wall_time_s"] for r in rs)
@@ -267,9 +381,9 @@ def step_comparison(rows: list[dict]) -> list[dict]:
 
     by = defaultdict(list)
     for r in rows:
-        by[(r["engine"], r["phi"], r["N"])].append(r)
+        by[(r["engine"], r["phi"], r["N"], r["run_tau"])].append(r)
     out = []
-    for (eng, phi, n), rs in sorted(by.items()):
+    for (eng, phi, n, run_tau), rs in sorted(by.items()):
         if len(rs) < 2:
             continue
         rs = sorted(rs, key=lambda r: r["dt"])
@@ -279,7 +393,8 @@ def step_comparison(rows: list[dict]) -> list[dict]:
             b = r["tails"][r["headline_tail"]]["per_run"]
             p = (float(mannwhitneyu(a, b, alternative="two-sided").pvalue)
                  if len(a) >= 2 and len(b) >= 2 else None)
-            out.append({"engine": eng, "phi": phi, "N": n, "dt_small": base["dt"],
+            out.append({"engine": eng, "phi": phi, "N": n, "run_tau": run_tau,
+                        "dt_small": base["dt"],
                         "dt_large": r["dt"], "runs": [base["runs"], r["runs"]],
                         "kappa_B_small": [base["kappa_B"], base["kappa_B_err"]],
                         "kappa_B_large": [r["kappa_B"], r["kappa_B_err"]],
@@ -327,13 +442,15 @@ def markdown(s: dict) -> str:
              "(ASDB-nf, N = 1000). Headline tail: the dilute no-HI curve in the time scaled "
              "by the data's τ_κ(1) (the thesis's method, §5.4.2); beside it the no-HI curve "
              "with A and s fitted, the dilute HI curve with A and s fitted, and the no-HI "
-             "curve at s = 1. Errors: scatter of independent runs (one run: its block "
-             "error). τ_κ(1) and K′∞ from the data alone against Tables 5.5 and 5.9. `*`: "
-             "time scale at its bound.", "",
-             "| φ | N | Δτ | runs | τ total | Π₀/nkT | Table 5.2 | K′∞b³/kT | Table 5.9 | "
-             "τ_κ(1) | Table 5.5 | κᴮ (τ_κ-scaled tail) | tail share | s | "
-             "κᴮ (A, s fitted) | κᴮ (HI tail) | κᴮ (s = 1) | Table 5.7 | ratio | σ |",
-             "|" + "---|" * 20]
+             "curve at s = 1. Every curve is moved from its run's mean to the group's "
+             "(shift: the mean over runs of N(x̄_r − x̄)²/(φg₀), which removes the −2I/T bias "
+             "of a run of length T; the uncorrected headline beside it). Errors: scatter of "
+             "independent runs (one run: its block error). τ_κ(1) and K′∞ from the data alone "
+             "against Tables 5.5 and 5.9. `*`: time scale at its bound.", "",
+             "| φ | N | Δτ | runs × τ | Π₀/nkT | Table 5.2 | K′∞b³/kT | Table 5.9 | "
+             "τ_κ(1) | Table 5.5 | shift | κᴮ uncorrected | κᴮ (τ_κ-scaled tail) | tail share "
+             "| s | κᴮ (A, s fitted) | κᴮ (HI tail) | κᴮ (s = 1) | Table 5.7 | ratio | σ |",
+             "|" + "---|" * 21]
 
     def tail(t: dict) -> str:
         return _f(t["kappa_B"], t["kappa_B_err"]) + ("*" if t["timescale_at_bound"] else "")
@@ -343,12 +460,15 @@ def markdown(s: dict) -> str:
         h = t.get(HEADLINE_TAIL)
         tk = r.get("tau_kappa_1") or [None, None]
         ki = r.get("K_inf") or [None, None]
-        cells = [f"{r['phi']:g}", str(r["N"]), f"{r['dt']:g}", str(r["runs"]),
-                 f"{r['tau_total']:g}", _f(r["pressure"], r["pressure_err"]),
+        un = r.get("uncorrected")
+        cells = [f"{r['phi']:g}", str(r["N"]), f"{r['dt']:g}",
+                 f"{r['runs']} × {r['run_tau']:g}", _f(r["pressure"], r["pressure_err"]),
                  _f(*r["table5_2"], digits=4) if r["table5_2"] else "–",
                  _f(ki[0], ki[1], digits=4), _f(r["table5_9"][0], digits=4)
                  if r.get("table5_9") else "–",
                  _f(tk[0], tk[1]), _f(r["table5_5_tau_kappa_1"], digits=4),
+                 _f(r["mean_shift"]) if r["mean_corrected"] else "–",
+                 _f(un["kappa_B"], un["kappa_B_err"]) if un else "–",
                  tail(h) if h else "–", f"{h['tail_fraction']:.2f}" if h else "–",
                  f"{h['timescale']:.2f}" if h else "–",
                  tail(t["nohi"]), tail(t["hi"]), tail(t["nohi_s1"]),
@@ -356,6 +476,38 @@ def markdown(s: dict) -> str:
                  f"{r['ratio']:.2f}" if ref and r.get("ratio") is not None else "–",
                  f"{r['sigma']:+.1f}σ" if ref and r.get("sigma") is not None else "–"]
         lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", "Checks that need no tail model: the corrected data integrated to a lag L "
+              "(κᴮ units, error from the run scatter) against each model's integral to L, "
+              "where L is beyond the model's tail start τ_b (models that start later than L "
+              "are the data there); and Helfand's form T·Var(x̄_r)/2 of the runs' mean "
+              "pressures, ∫₀^T(1 − t/T)C̄ (χ² error), against each model's triangle-weighted "
+              "integral. Model − data in σ of the data.", "",
+              "| φ | N | Δτ | runs × τ | τ_b | L | data to L | τ_κ-scaled | A, s fitted | "
+              "HI tail | s = 1 |", "|" + "---|" * 11]
+    names = ("nohi_tau1", "nohi", "hi", "nohi_s1")
+
+    def model_cell(m: dict | None) -> str:
+        if m is None:
+            return "–"
+        if m.get("beyond_tail_start") is False:
+            return "(data)"
+        return f"{m['value']:.3f} ({m['sigma']:+.1f}σ)" if m.get("sigma") is not None \
+            else f"{m['value']:.3f}"
+
+    for r in s["groups"]:
+        ck = r["checks"]
+        head = f"| {r['phi']:g} | {r['N']} | {r['dt']:g} | {r['runs']} × {r['run_tau']:g} | "
+        for li in ck["lag_integrals"]:
+            if li["L"] < 1.0:
+                continue
+            lines.append(head + f"{r['window'][1]:.2f} | {li['L']:g} | "
+                         + _f(li["data"], li["data_err"]) + " | "
+                         + " | ".join(model_cell(li["models"].get(k)) for k in names) + " |")
+        h = ck["helfand"]
+        if h:
+            lines.append(head + f"{r['window'][1]:.2f} | Helfand, T = {h['T']:g} | "
+                         + _f(h["value"], h["err"]) + " | "
+                         + " | ".join(model_cell(h["models"].get(k)) for k in names) + " |")
     if s.get("steps"):
         lines += ["", "The step: each larger Δτ's headline κᴮ against the smallest Δτ's at the "
                   "same φ and N (σ from the two errors; the per-run medians and the two-sided "
@@ -366,7 +518,8 @@ def markdown(s: dict) -> str:
         for c in s["steps"]:
             sg, mw = c["sigma_large_minus_small"], c["mann_whitney_p"]
             lines.append(
-                f"| {c['phi']:g} | {c['N']} | {c['dt_small']:g} / {c['dt_large']:g} | "
+                f"| {c['phi']:g} | {c['N']} (τ {c['run_tau']:g}) | "
+                f"{c['dt_small']:g} / {c['dt_large']:g} | "
                 f"{c['runs'][0]} / {c['runs'][1]} | {_f(*c['kappa_B_small'])} | "
                 f"{_f(*c['kappa_B_large'])} | {c['ratio_large_over_small']:.2f} | "
                 f"{'–' if sg is None else f'{sg:+.1f}σ'} | "
@@ -378,7 +531,7 @@ def markdown(s: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def figure(s: dict, folder: Path, path: Path) -> None:
+def figure(s: dict, folders, path: Path) -> None:
     """Two panels: the pooled C̄ᴾ(τ) of each φ with two of its tails (no-HI τ_κ-scaled: solid, HI:
     dashed), and κᴮ/η(φ) from the four tails against Table 5.7 — the comparison the
     campaign is for."""
@@ -389,11 +542,11 @@ def figure(s: dict, folder: Path, path: Path) -> None:
 
     from bulkvisc_common.atomic import atomic_output
 
-    runs, _ = read_runs(folder)
+    runs, _ = read_runs(folders)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4))
     for r in s["groups"]:
         mine = [d for d in runs if d["_file"] in r["files"]]
-        lag, cm, ce, _ = pooled_curve(mine)
+        lag, cm, ce, _, _ = corrected_curves(mine)
         edges = np.geomspace(lag[1], lag[-1], 41)  # 20 bins a decade, for the eye only
         idx = np.digitize(lag, edges)
         tb = np.array([lag[idx == k].mean() for k in range(1, edges.size) if np.any(idx == k)])
@@ -401,7 +554,8 @@ def figure(s: dict, folder: Path, path: Path) -> None:
         eb = np.array([ce[idx == k].mean() for k in range(1, edges.size) if np.any(idx == k)])
         pos = cb > 0
         line = ax.errorbar(tb[pos], cb[pos], eb[pos], fmt=".", ms=3, lw=0.6,
-                           label=f"φ = {r['phi']:g}, N = {r['N']} ({r['runs']} runs)")[0]
+                           label=f"φ = {r['phi']:g}, N = {r['N']} ({r['runs']} × "
+                                 f"{r['run_tau']:g} τ)")[0]
         ax.set_xscale("log")
         ax.set_yscale("log")
         t = np.geomspace(r["window"][0], 50.0, 60)
@@ -445,8 +599,9 @@ def figure(s: dict, folder: Path, path: Path) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--results", type=Path, default=DEFAULT_RESULTS,
-                    help="folder of the campaign's JSON files")
+    ap.add_argument("--results", type=Path, nargs="+", default=None,
+                    help="folder(s) of the campaigns' JSON files (default: hi_greenkubo and "
+                         "hi_greenkubo_lag)")
     ap.add_argument("--out-json", type=Path, default=DEFAULT_JSON)
     ap.add_argument("--out-md", type=Path, default=DEFAULT_MD)
     ap.add_argument("--figure", default=str(DEFAULT_FIGURE),
@@ -454,8 +609,9 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     from bulkvisc_common.atomic import write_json_atomic, write_text_atomic
 
+    folders = a.results or default_results()
     try:
-        s = summarise(a.results)
+        s = summarise(folders)
     except (FileNotFoundError, ValueError, json.JSONDecodeError) as exc:
         print(f"hi_greenkubo_analysis: {exc}", file=sys.stderr)
         return 2
@@ -463,7 +619,7 @@ def main(argv=None) -> int:
         write_json_atomic(a.out_json, s)
         write_text_atomic(a.out_md, markdown(s))
         if a.figure:
-            figure(s, a.results, Path(a.figure))
+            figure(s, folders, Path(a.figure))
     except OSError as exc:
         print(f"hi_greenkubo_analysis: output not written: {exc}", file=sys.stderr)
         return 5

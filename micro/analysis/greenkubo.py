@@ -371,6 +371,90 @@ def relaxation_time(tau: np.ndarray, c: np.ndarray, T: float, tail: tuple | None
     return num / den
 
 
+# ----------------------------------------------------------------------------- finite runs
+
+
+def run_mean_shifts(run_means, scale: float) -> np.ndarray:
+    """Per-run shifts that undo the mean-subtraction bias of each run's autocorrelation.
+
+    Each production run (``micro.stokes.results.analyse_pressure_series``,
+    ``micro.bd.equilibrium``) correlates its pressure about its own mean x̄_r.  For a
+    stationary series with autocovariance C(t) over a run of length T,
+
+        Var(x̄_r) = (2/T) ∫₀^T (1 − t/T) C(t) dt ≈ 2I/T,   I = ∫₀^∞ C dt,
+
+    and for an origin inside the run Cov(x_i, x̄_r) ≈ Var(x̄_r), so the all-origins estimator
+    about x̄_r has E[Ĉ(t)] = C(t) − 2 Cov + Var = C(t) − Var(x̄_r): every lag is low by
+    ≈ 2I/T (derived here; the thesis does not discuss it).  With a fixed lag window L the
+    data integral is low by 2IL/T and a tail amplitude fitted on the window is low too.
+
+    About the pooled mean x̄ of R runs instead, each block's estimator is, exactly,
+    Ĉ_r(t) + (x̄_r − x̄)(ā + b̄ − 2x̄_r) + (x̄_r − x̄)², with ā, b̄ the means of the block's
+    first and last (m − k) points.  Over a run's equal blocks ā + b̄ − 2x̄_r averages to
+    zero (and its covariance with x̄_r cancels at leading order), so the correction is the
+    last term: the shift scale·(x̄_r − x̄)², with expectation Var(x̄_r)(1 − 1/R) — the bias
+    left is −Var(x̄_r)/R.
+
+    Parameters
+    ----------
+    run_means : (R,) the runs' mean pressures (units of the series, e.g. Π/nkT), R ≥ 2.
+    scale : factor from the series' units to those of the correlation (C̄ = C N/(φ g₀)).
+
+    Returns
+    -------
+    (R,) shifts to add to each run's C̄ at every lag.
+    """
+    m = np.asarray(run_means, float)
+    if m.ndim != 1 or m.size < 2:
+        raise ValueError(f"run_means: need a 1-D array of at least 2 runs, got shape {m.shape}")
+    if not np.all(np.isfinite(m)):
+        raise ValueError("run_means: not all finite")
+    return float(scale) * (m - m.mean()) ** 2
+
+
+def helfand_integral(run_means, run_length: float, scale: float) -> tuple[float, float]:
+    """The Green–Kubo integral in Helfand's (Einstein) form from independent runs of one
+    length: I_T = T·Var(x̄_r)/2 · scale = ∫₀^T (1 − t/T) C̄(t) dt, with no tail model.
+
+    Var is the unbiased variance of the R run means; its error is the χ² one,
+    I_T·√(2/(R − 1)) (Gaussian run means).  ``run_length`` T is in the units of the lag
+    (τ); ``scale`` as in :func:`run_mean_shifts`.  I_T is below ∫₀^∞ C̄ by the part of the
+    integral the triangle weight 1 − t/T loses; compare it with :func:`triangle_integral`
+    of a model, not with the model's ∫₀^∞."""
+    m = np.asarray(run_means, float)
+    if m.ndim != 1 or m.size < 2:
+        raise ValueError(f"run_means: need a 1-D array of at least 2 runs, got shape {m.shape}")
+    if not run_length > 0:
+        raise ValueError(f"run_length = {run_length}: must be > 0")
+    val = 0.5 * float(run_length) * float(scale) * float(m.var(ddof=1))
+    return val, val * math.sqrt(2.0 / (m.size - 1))
+
+
+def triangle_integral(tau: np.ndarray, cbar: np.ndarray, T: float,
+                      tail: tuple | None = None, curve: str = "pressure") -> float:
+    """∫₀^T (1 − t/T) C̄(t) dt: the data (trapezoid) to τ_b, then the fitted tail
+    ``tail = (A, s, τ_b)``, A·f(t/s), from τ_b to T — what a model predicts for
+    :func:`helfand_integral`.  Without a tail the data must reach T."""
+    tau = np.asarray(tau, float)
+    c = np.asarray(cbar, float)
+    dt = float(tau[1] - tau[0])
+    w = np.clip(1.0 - tau / T, 0.0, None)
+    if tail is None:
+        k = int(round(T / dt))
+        if k >= len(tau):
+            raise ValueError(f"T = {T} beyond the data (τ_max = {tau[-1]}); give a tail")
+        return trapezoid_from_zero(w * c, dt, k)
+    a, s, tb = tail
+    kb = min(int(round(tb / dt)), len(tau) - 1)
+    tb = kb * dt
+    out = trapezoid_from_zero(w * c, dt, min(kb, int(round(T / dt))))
+    if T > tb:
+        f = CURVES[curve]
+        u = np.geomspace(tb, T, 4000)
+        out += float(np.trapezoid(a * f(u / s) * (1.0 - u / T), u))
+    return out
+
+
 def d_hat_nohi(phi, tau_fit, d_long, phi_c: float = 0.35, phi_ref: float = 0.05):
     """Characteristic diffusivity D̂_NH(φ) of the temporal scaling, eq. 5.26.
 

@@ -174,3 +174,95 @@ def test_d_hat_eq_5_26_continuous_and_normalised():
     assert d_hat_nohi(0.05, tau_fit, d_long) == pytest.approx(1.0)
     lo, hi = d_hat_nohi([0.35 - 1e-9, 0.35], tau_fit, d_long)
     assert lo == pytest.approx(hi, rel=1e-6)
+
+
+# ----------------------------------------------------------------------------- finite runs
+# An AR(1) pressure series is an Ornstein–Uhlenbeck process sampled at Δτ: its
+# autocovariance σ²aᵏ is exact, so the mean-subtraction bias of a run of length T,
+# −Var(x̄_r) ≈ −2I/T, and its removal by gk.run_mean_shifts can be measured against it.
+
+def _ar1_runs(runs: int, steps: int, dt: float, tc: float, sig: float, seed: int):
+    from scipy.signal import lfilter
+
+    from micro.stokes.results import analyse_pressure_series
+
+    rng = np.random.default_rng(seed)
+    a = math.exp(-dt / tc)
+    curves, means = [], []
+    for _ in range(runs):
+        e = rng.standard_normal(steps) * sig * math.sqrt(1 - a * a)
+        e[0] = rng.standard_normal() * sig  # a stationary start
+        x = 4.0 + lfilter([1.0], [1.0, -a], e)
+        out = analyse_pressure_series(x, 0.3, 125, dt, 4, 2.0)  # as production does
+        curves.append(out["cbar_pressure"])
+        means.append(out["pressure"])
+    scale = 125 / (0.3 * float(gk_g0(0.3)))
+    lag = np.asarray(out["lag_tau"])
+    exact = scale * sig**2 * a ** np.rint(lag / dt)
+    return lag, np.array(curves), np.array(means), exact, scale, a
+
+
+def gk_g0(phi):
+    from micro.bd.engine import carnahan_starling_g0
+
+    return carnahan_starling_g0(phi)
+
+
+def test_run_mean_shifts_remove_the_mean_subtraction_bias():
+    """400 AR(1) runs of T = 10 (τ_c = 0.5): about each run's own mean every lag is low by
+    Var(x̄_r) = (2/T)Σ(1 − t/T)C (the exact discrete variance of the run mean), measured
+    within 3σ of it and more than 5σ from zero; moved to the pooled mean by
+    run_mean_shifts the lags are unbiased within 3σ (the bias left, −Var/R, is 0.25 % of
+    it).  σ: the scatter of the runs' lag-averaged deviations."""
+    dt, tc, sig, steps, R = 0.01, 0.5, 0.02, 1000, 400
+    lag, curves, means, exact, scale, a = _ar1_runs(R, steps, dt, tc, sig, 11)
+    k = np.arange(steps)
+    var_mean = scale * sig**2 * (1 + 2 * np.sum((1 - k[1:] / steps) * a ** k[1:])) / steps
+    sel = (lag > 0.5) & (lag < 1.5)
+    raw = (curves[:, sel] - exact[sel]).mean(axis=1)
+    err = raw.std(ddof=1) / math.sqrt(R)
+    assert abs(raw.mean() + var_mean) < 3 * err
+    assert raw.mean() < -5 * err
+    shifts = gk.run_mean_shifts(means, scale)
+    fixed = (curves[:, sel] + shifts[:, None] - exact[sel]).mean(axis=1)
+    assert abs(fixed.mean()) < 3 * fixed.std(ddof=1) / math.sqrt(R)
+    assert shifts.mean() == pytest.approx(scale * means.var(ddof=0), rel=1e-12)
+
+
+def test_helfand_integral_is_the_triangle_weighted_integral():
+    """The same AR(1) runs: T·Var(x̄_r)/2 within 3 of its χ² errors of the exact discrete
+    Σ(1 − t/T)C Δτ (with the k = 0 term halved, the trapezoid's weight); triangle_integral
+    of the exact curve to T and of the curve to τ_b plus its exact continuation reproduce
+    that sum to the trapezoid's O(Δτ²)."""
+    dt, tc, sig, steps, R = 0.01, 0.5, 0.02, 1000, 400
+    lag, curves, means, exact, scale, a = _ar1_runs(R, steps, dt, tc, sig, 12)
+    T = steps * dt
+    val, err = gk.helfand_integral(means, T, scale)
+    k = np.arange(steps)
+    truth = scale * sig**2 * dt * (0.5 + np.sum((1 - k[1:] / steps) * a ** k[1:]))
+    assert abs(val - truth) < 3 * err
+    assert err == pytest.approx(val * math.sqrt(2 / (R - 1)))
+    # triangle_integral: data only (a curve reaching T) and data + a tail
+    tau = np.arange(0, 12.0 + dt / 2, dt)
+    c = np.exp(-tau / tc)
+    exact_tri = tc - tc**2 / T * (1 - math.exp(-T / tc))
+    assert gk.triangle_integral(tau, c, T) == pytest.approx(exact_tri, rel=1e-4)
+    with pytest.raises(ValueError, match="beyond the data"):
+        gk.triangle_integral(tau[:200], c[:200], T)
+    # the dilute HI template (finite at τ = 0) as data to τ_b = 1 and as the tail beyond
+    A, s = 0.8, 1.3
+    tau = np.arange(0, 2.0 + dt / 2, dt)
+    cur = A * gk.pressure_curve_hi(np.maximum(tau, 1e-12) / s)
+    got = gk.triangle_integral(tau, cur, 20.0, (A, s, 1.0), "pressure_hi")
+    u = np.linspace(0.0, 20.0, 400001)
+    ref = np.trapezoid(A * gk.pressure_curve_hi(np.maximum(u, 1e-12) / s) * (1 - u / 20.0), u)
+    assert got == pytest.approx(ref, rel=2e-3)  # the trapezoid, and the 4000-point tail grid
+
+
+def test_finite_run_refusals():
+    with pytest.raises(ValueError, match="run_means"):
+        gk.run_mean_shifts([3.9], 1.0)
+    with pytest.raises(ValueError, match="run_means"):
+        gk.run_mean_shifts([3.9, float("nan")], 1.0)
+    with pytest.raises(ValueError, match="run_length"):
+        gk.helfand_integral([3.9, 4.0], 0.0, 1.0)

@@ -23,7 +23,10 @@ DT = 1e-3
 LAG = np.arange(0, 2.0 + DT / 2, DT)
 
 
-def _write_runs(folder: Path, seeds, noise=0.01, steps=20000, phi=PHI, dt=DT, suffix=""):
+def _write_runs(folder: Path, seeds, noise=0.01, steps=20000, phi=PHI, dt=DT, suffix="",
+                pressure_spread=1e-4, prefix="gk"):
+    """Synthetic runs; their mean pressures scatter by ``pressure_spread`` (small by
+    default, so that the mean correction, ~N·spread²/(φg₀), leaves the known integral)."""
     rng = np.random.default_rng(7)
     exact = A * gk.pressure_curve_hi(np.maximum(LAG, 1e-12) / S)
     for seed in seeds:
@@ -31,11 +34,12 @@ def _write_runs(folder: Path, seeds, noise=0.01, steps=20000, phi=PHI, dt=DT, su
         c = exact * (1 + noise * rng.standard_normal()) + noise * rng.standard_normal(LAG.size)
         d = {"ok": True, "phi": phi, "n": 125, "dt": dt, "steps": steps, "seed": seed,
              "production_tau": steps * dt, "wall_time_s": 100.0,
-             "pressure": 3.97 + 0.02 * rng.standard_normal(), "pressure_err": 0.02,
+             "pressure": 3.97 + pressure_spread * rng.standard_normal(),
+             "pressure_err": 0.02,
              "kappa_B": 1.0, "kappa_B_err": 0.3,
              "lag_tau": LAG.tolist(), "cbar_pressure": c.tolist(),
              "cbar_pressure_err": np.full(LAG.size, noise).tolist()}
-        (folder / f"asd_gk_phi{phi:g}_N125_s{seed}{suffix}.json").write_text(json.dumps(d))
+        (folder / f"asd_{prefix}_phi{phi:g}_N125_s{seed}{suffix}.json").write_text(json.dumps(d))
 
 
 def test_recovers_the_known_integral(tmp_path):
@@ -93,8 +97,12 @@ def test_one_run_takes_its_block_error_and_says_so(tmp_path):
 def test_refusals(tmp_path, capsys):
     _write_runs(tmp_path, [1])
     _write_runs(tmp_path, [2], steps=10000)
+    runs, _ = hga.read_runs(tmp_path)
     with pytest.raises(ValueError, match="unequal lengths"):
-        hga.summarise(tmp_path)
+        hga.pooled_curve(runs)
+    # runs of another length are another group (the mean-subtraction bias is 2I/T)
+    assert [(g["run_tau"], g["runs"]) for g in hga.summarise(tmp_path)["groups"]] == [
+        (10.0, 1), (20.0, 1)]
     bad = tmp_path / "b"
     bad.mkdir()
     (bad / "asd_gk_phi0.3_N125_s9.json").write_text(json.dumps({"ok": True}))
@@ -112,7 +120,7 @@ def test_committed_summary_is_this_scripts_output():
     if not summary.is_file():
         pytest.skip("no committed hi_greenkubo summary yet")
     s = json.loads(summary.read_text())
-    _, prov = hga.read_runs(hga.DEFAULT_RESULTS)
+    _, prov = hga.read_runs(hga.default_results())
     assert s["provenance"]["results_digest"] == prov["results_digest"]
     for r in s["groups"]:
         assert r["table5_7"] is not None and r["sigma"] is not None
@@ -125,7 +133,7 @@ def test_main_writes_summary_table_and_figure(tmp_path, capsys):
                    "--out-md", str(out / "s.md"), "--figure", str(out / "f.png")])
     assert rc == 0, capsys.readouterr().err
     assert (out / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert "| 0.3 | 125 | 0.001 | 2 |" in (out / "s.md").read_text()
+    assert "| 0.3 | 125 | 0.001 | 2 × 20 |" in (out / "s.md").read_text()
     assert json.loads((out / "s.json").read_text())["groups"][0]["runs"] == 2
     rc = hga.main(["--results", str(tmp_path), "--out-json", str(out / "t.json"),
                    "--out-md", str(out / "t.md"), "--figure", ""])
@@ -136,9 +144,49 @@ def test_runs_of_another_step_are_their_own_group(tmp_path):
     """A ``_dt…`` file (the thesis's step) is read and grouped by its step, not pooled with
     the default step's runs."""
     _write_runs(tmp_path, [1, 2])
-    _write_runs(tmp_path, [3, 4], dt=2e-3, suffix="_dt0.002")
+    _write_runs(tmp_path, [3, 4], dt=2e-3, steps=10000, suffix="_dt0.002")
     groups = hga.summarise(tmp_path)["groups"]
     assert [(g["dt"], g["runs"]) for g in groups] == [(1e-3, 2), (2e-3, 2)]
+
+
+def test_the_mean_correction_and_the_checks_without_a_tail_model(tmp_path):
+    """Runs whose mean pressures scatter by 0.02: every curve moves up by N(x̄_r − x̄)²/(φg₀)
+    (the pooled correction of the −2I/T bias), the uncorrected headline is kept beside the
+    corrected one, and the run length groups the runs (a second folder, the τ = 80
+    ``gklag`` files, is its own group).  The checks: for curves that are the HI template
+    itself, the HI tail's ∫₀^L agrees with the data's within 1σ at every L beyond its τ_b;
+    Helfand's T·Var(x̄_r)/2 is the runs' variance (recomputed here) with its χ² error."""
+    lag_folder = tmp_path / "lag"
+    lag_folder.mkdir()
+    _write_runs(tmp_path, [1, 2, 3, 4], pressure_spread=0.02)
+    _write_runs(lag_folder, [5, 6, 7], steps=80000, prefix="gklag")
+    s = hga.summarise([tmp_path, lag_folder])
+    short, long = s["groups"]
+    assert (short["run_tau"], short["runs"], long["run_tau"], long["runs"]) == (20.0, 4, 80.0, 3)
+    runs, _ = hga.read_runs(tmp_path)
+    p = np.array([r["pressure"] for r in runs])
+    scale = 125 / (PHI * float(carnahan_starling_g0(PHI)))
+    assert short["mean_corrected"] and short["mean_shift"] == pytest.approx(
+        scale * np.mean((p - p.mean()) ** 2), rel=1e-12)
+    lag, cm, _, curves, shifts = hga.corrected_curves(runs)
+    raw = hga.pooled_curve(runs)[1]
+    np.testing.assert_allclose(cm - raw, shifts.mean(), rtol=1e-10)
+    assert short["uncorrected"]["kappa_B"] < short["kappa_B"]  # the shift only adds
+    checks = short["checks"]
+    beyond = [li for li in checks["lag_integrals"] if li["models"]["hi"]["beyond_tail_start"]]
+    h = checks["helfand"]
+    assert h["value"] == pytest.approx(2.25 * PHI**2 * float(carnahan_starling_g0(PHI))
+                                       * 0.5 * 20.0 * scale * p.var(ddof=1), rel=1e-12)
+    assert h["err"] == pytest.approx(h["value"] * math.sqrt(2 / 3)) and h["dof"] == 3
+    # the long group's curves are the template (spread 1e-4): its HI tail is the data
+    lbeyond = [li for li in long["checks"]["lag_integrals"]
+               if li["models"]["hi"]["beyond_tail_start"]]
+    for li in beyond + lbeyond:
+        assert li["models"]["hi"]["sigma"] is not None
+    for li in lbeyond:
+        assert abs(li["models"]["hi"]["sigma"]) < 1.0
+    md = hga.markdown(s)
+    assert "Helfand, T = 20" in md and "| 4 × 20 |" in md and "| 3 × 80 |" in md
 
 
 def test_template_relaxation_time_and_the_scaled_timescale():
@@ -166,7 +214,7 @@ def test_step_comparison_pairs_the_steps_of_one_phi(tmp_path):
     from scipy.stats import mannwhitneyu
 
     _write_runs(tmp_path, [1, 2, 3])
-    _write_runs(tmp_path, [4, 5, 6], dt=2e-3, suffix="_dt0.002")
+    _write_runs(tmp_path, [4, 5, 6], dt=2e-3, steps=10000, suffix="_dt0.002")
     _write_runs(tmp_path, [7, 8], phi=0.2)
     s = hga.summarise(tmp_path)
     (c,) = s["steps"]
