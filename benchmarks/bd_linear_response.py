@@ -3,7 +3,9 @@
 Reads the production results in ``benchmarks/results``:
 
 * ``bd_gk_runs/bd_gk_phi*_N*_tau*[_s<seed>].{json,npz}`` (``bd_greenkubo_production.py``):
-  the runs of one (φ, N, τ) are pooled (their blocks concatenated) and re-analysed by
+  the runs of one (φ, N, τ) are pooled (their blocks concatenated, each run's pressure
+  correlation moved from the run's own mean to the seeds' pooled mean, which removes the
+  −2I/T bias of a run of length T: +1–3 % on κᴮ at T = 150) and re-analysed by
   :func:`micro.bd.linear_response.green_kubo_kappa` with every tail time scale
   (self = D/D∞ˢ, τ_κ, bare, collective) — route 1 and its finite-size study;
 * ``bd_oscillatory_phi*.json`` (route 2) and ``bd_slow_compression_phi*.json`` (route 3),
@@ -36,7 +38,9 @@ import time
 
 import numpy as np
 
+from micro.analysis.greenkubo import run_mean_shifts
 from micro.bd import io as bdio
+from micro.bd.engine import carnahan_starling_g0
 from micro.bd.linear_response import green_kubo_kappa
 from micro.bd.oscillatory import oscillatory_kappa_zero
 from micro.bd.slow_compression import compression_extrapolation
@@ -83,10 +87,23 @@ def _pooled_runs():
             w = 1.0 / e**2
             return float((w * v).sum() / w.sum()), float(1.0 / math.sqrt(w.sum()))
 
+        # each run correlated its pressure about its own mean, which lowers every lag by
+        # Var(run mean) ≈ 2I/T; moved to the pooled mean of the seeds instead
+        # (micro.analysis.greenkubo.run_mean_shifts; the shear stress has the exact mean 0)
+        if len(runs) > 1:
+            phi, n = float(runs[0][0]["phi"]), int(runs[0][0]["n"])
+            shifts = run_mean_shifts([r[0]["pressure"] for r in runs],
+                                     n / (phi * float(carnahan_starling_g0(phi))))
+        else:
+            shifts = np.zeros(1)
         pooled = {k: np.concatenate([r[1][k] for r in runs]) for k in (
-            "block_cbar_pressure", "block_cumint_pressure", "block_cbar_shear",
-            "block_cumint_shear")}
+            "block_cbar_shear", "block_cumint_shear")}
+        pooled["block_cbar_pressure"] = np.concatenate(
+            [r[1]["block_cbar_pressure"] + s for r, s in zip(runs, shifts)])
+        pooled["block_cumint_pressure"] = np.concatenate(
+            [r[1]["block_cumint_pressure"] + s * lag for r, s in zip(runs, shifts)])
         d0 = dict(runs[0][0])
+        d0["mean_shift"] = float(shifts.mean())
         d0["pressure"], d0["pressure_err"] = ivm("pressure")
         d0["d_long"], d0["d_long_err"] = ivm("d_long")
         tk = [r[0]["tau_kappa"] for r in runs if r[0]["tau_kappa"] is not None]
@@ -105,6 +122,7 @@ def greenkubo_runs():
         row = {"phi": d["phi"], "n": d["n"], "tau": d["production_tau"],
                "runs": len(d["seeds"]), "seeds": d["seeds"], "cpu_s": d["wall_time_s"],
                "pressure": d["pressure"], "pressure_err": d["pressure_err"],
+               "mean_shift": d["mean_shift"],
                "d_long": d["d_long"], "d_long_err": d["d_long_err"],
                "tau_kappa": d["tau_kappa"], "tau_kappa_err": d["tau_kappa_err"],
                "eta_B_default": d["eta_B"], "particle_steps_per_s": d["particle_steps_per_s"]}
