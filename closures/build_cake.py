@@ -217,8 +217,8 @@ def kappa_table(cake: ck.CakeSet, fluid_table: ClosureTable, rec: dict[str, Any]
 #: polydispersity S (uniform diameters): (φ, ηᴮ/η, standard error), the converged runs of one
 #: φ pooled by :func:`bulkvisc_common.stats.inverse_variance_mean`, the error widened by the
 #: tail-model systematic (benchmarks/results/bd_shear_dense/, N = 1000, after 50 τ of
-#: equilibration, Δτ = 2e-4; the longest runs at each φ, 800 τ at 0.52–0.56 and 400 τ at
-#: 0.50; ``benchmarks/bd_shear_dense_analysis.py``, whose summary and these nodes
+#: equilibration, Δτ = 2e-4; the longest runs at each φ, 800 τ (two runs a φ at 0.52–0.56,
+#: one at 0.50); ``benchmarks/bd_shear_dense_analysis.py``, whose summary and these nodes
 #: ``tests/analysis/test_bd_shear_dense_analysis.py`` recomputes from the runs). The same
 #: protocol on equal spheres is the check against Table 5.12: 0.87 ± 0.11 and 0.96 ± 0.06 of
 #: it at φ 0.45, 0.50 (400 τ) and 0.87 ± 0.08 at 0.52 (800 τ; the 400 τ runs there gave
@@ -227,14 +227,14 @@ def kappa_table(cake: ck.CakeSet, fluid_table: ClosureTable, rec: dict[str, Any]
 #: Table 5.12 stands in for the mixture, which equals the equal spheres within errors at
 #: φ 0.50–0.52.
 CAKE_ETA_B_NODES: dict[float, tuple[tuple[float, float, float], ...]] = {
-    0.1: ((0.5, 8.742, 0.92),
+    0.1: ((0.5, 8.878, 0.98),
           (0.52, 14.496, 0.621),
           (0.55, 49.864, 2.804),
           (0.56, 84.505, 11.133)),
 }
 #: where the nodes come from (for the provenance and the backing map)
 CAKE_ETA_B_SOURCE = ("project BD Green-Kubo eta_B of the S = {s:g} mixture (bd_shear_dense, "
-                     "N = 1000, 800 tau a run at phi 0.52-0.56, 400 tau at 0.50)")
+                     "N = 1000, 800 tau a run at phi 0.50-0.56)")
 
 
 def cake_eta_points(eb: jn.Scattered, eb_rec: dict[str, Any], polydispersity: float

@@ -27,9 +27,9 @@ CASES = sorted((ROOT / "cases").glob("*.yaml"))
 
 #: (key, bulk viscosity, diffusive flux): shipped cases with the shipped closures
 PINNED = {
-    "squeeze_filtration": [("peak_load_Pa", 0.9993317676761249, 1.0095137803041219),
-                           ("front_width_m", 6.654390891327382e-06, 6.557872433007894e-06),
-                           ("time_to_90pct_final_load_s", 94.34324213333366,
+    "squeeze_filtration": [("peak_load_Pa", 0.9993288219296128, 1.0095137803041219),
+                           ("front_width_m", 6.654415758166883e-06, 6.557872433007894e-06),
+                           ("time_to_90pct_final_load_s", 94.34331061955741,
                             94.30311442602296)],
 }
 
