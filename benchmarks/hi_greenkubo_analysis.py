@@ -100,6 +100,10 @@ TAILS = (("nohi_tau1", "pressure", "tau_kappa"), ("nohi", "pressure", None),
 HEADLINE_TAIL = "nohi_tau1"
 #: upper limit of the data-only relaxation time τ_κ (Table 5.5's τ_κ(1))
 TAU_KAPPA_LIMIT = 1.0
+#: the late-window tail (:func:`tail_checks`): for runs whose lags reach this far, the
+#: headline curve's amplitude is also fitted on [LATE_WINDOW_START, largest lag]
+LATE_WINDOW_MIN_LAG = 4.0
+LATE_WINDOW_START = 2.0
 
 
 def default_results() -> list[Path]:
@@ -249,7 +253,10 @@ def tail_checks(phi: float, runs: list[dict], lag, cm, curves, tails: dict) -> d
       or too light shows at the lags beyond τ_b that the data still reach;
     * ``helfand``: T·Var(x̄_r)/2 of the runs' mean pressures, ∫₀^T (1 − t/T)C̄ with no tail
       model at all (:func:`micro.analysis.greenkubo.helfand_integral`), against each
-      model's triangle-weighted integral (:func:`micro.analysis.greenkubo.triangle_integral`).
+      model's triangle-weighted integral (:func:`micro.analysis.greenkubo.triangle_integral`);
+    * ``late_window`` (runs with lags to ≥ 4): the data to the largest lag plus the headline
+      curve beyond it, its amplitude fitted on [2, largest lag] (where the tail is) with the
+      headline's time scale — the estimate that leans least on the tail model.
 
     In κᴮ/η units ((9/4)φ²g₀ × the integral)."""
     pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
@@ -268,6 +275,20 @@ def tail_checks(phi: float, runs: list[dict], lag, cm, curves, tails: dict) -> d
             row["models"][name] = {"value": m, "sigma": (m - row["data"]) / err
                                    if err else None, "beyond_tail_start": L > t["tail_start"]}
         out["lag_integrals"].append(row)
+    out["late_window"] = None
+    head = tails.get(HEADLINE_TAIL)
+    if head is not None and lag[-1] >= LATE_WINDOW_MIN_LAG and n_runs > 1:
+        # the headline's curve and time scale, its amplitude fitted where the tail is
+        # (τ = 2 … the largest lag) instead of on the early window [τ_b/4, τ_b]
+        win = (LATE_WINDOW_START, float(lag[-1]))
+        ce = np.std(curves, axis=0, ddof=1) / math.sqrt(n_runs)
+        g = green_kubo_tail(lag, cm, ce, head["curve"], win, block_cbar=curves,
+                            fix_timescale=head["timescale"])
+        out["late_window"] = {"window": list(win), "kappa_B": pref * g.integral,
+                              "kappa_B_err": pref * g.integral_err,
+                              "amplitude": g.amplitude, "timescale": g.timescale,
+                              "tail_fraction": g.tail_part / g.integral if g.integral else None,
+                              "early_window_amplitude": head["amplitude"]}
     if n_runs > 1:
         T = float(runs[0]["production_tau"])
         n = int(runs[0]["n"])
@@ -503,6 +524,14 @@ def markdown(s: dict) -> str:
             lines.append(head + f"{r['window'][1]:.2f} | {li['L']:g} | "
                          + _f(li["data"], li["data_err"]) + " | "
                          + " | ".join(model_cell(li["models"].get(k)) for k in names) + " |")
+        lw = ck.get("late_window")
+        if lw:
+            lines.append(head + f"{r['window'][1]:.2f} | κᴮ, tail fitted on "
+                         f"{lw['window'][0]:g}–{lw['window'][1]:g} | "
+                         + _f(lw["kappa_B"], lw["kappa_B_err"])
+                         + f" (A {lw['amplitude']:.2f} against {lw['early_window_amplitude']:.2f}"
+                         f" on the early window; tail share {lw['tail_fraction']:.2f}) | "
+                         + " | ".join("–" for _ in names) + " |")
         h = ck["helfand"]
         if h:
             lines.append(head + f"{r['window'][1]:.2f} | Helfand, T = {h['T']:g} | "

@@ -24,9 +24,10 @@ LAG = np.arange(0, 2.0 + DT / 2, DT)
 
 
 def _write_runs(folder: Path, seeds, noise=0.01, steps=20000, phi=PHI, dt=DT, suffix="",
-                pressure_spread=1e-4, prefix="gk"):
+                pressure_spread=1e-4, prefix="gk", lag=LAG):
     """Synthetic runs; their mean pressures scatter by ``pressure_spread`` (small by
     default, so that the mean correction, ~N·spread²/(φg₀), leaves the known integral)."""
+    LAG = lag  # noqa: N806 - the module's grid unless another is given
     rng = np.random.default_rng(7)
     exact = A * gk.pressure_curve_hi(np.maximum(LAG, 1e-12) / S)
     for seed in seeds:
@@ -187,6 +188,34 @@ def test_the_mean_correction_and_the_checks_without_a_tail_model(tmp_path):
         assert abs(li["models"]["hi"]["sigma"]) < 1.0
     md = hga.markdown(s)
     assert "Helfand, T = 20" in md and "| 4 × 20 |" in md and "| 3 × 80 |" in md
+
+
+def test_late_window_tail_for_runs_with_long_lags(tmp_path):
+    """Runs whose lags reach 8 (the hi_greenkubo_lag protocol) also get the late-window
+    estimate: the data to 8 plus the headline curve beyond, its amplitude fitted on [2, 8].
+    On curves A·C̄_HI(τ/s) with s = 2, whose part beyond τ = 8 is 44 % of the integral, it is
+    within 3 errors + 5 % of the exact (9/4)φ²g₀·A·s·4.4095 (the no-HI template's τ^{-3/2}
+    continuation of another τ^{-3/2} curve: 3.6 % here), and the sum of its parts is
+    recomputed; runs with lags to 2 have none."""
+    long_lag = np.arange(0, 8.0 + 2e-3 / 2, 2e-3)
+    _write_runs(tmp_path, [1, 2, 3, 4], steps=40000, dt=2e-3, lag=long_lag, noise=0.002)
+    (r,) = hga.summarise(tmp_path)["groups"]
+    lw = r["checks"]["late_window"]
+    truth = 2.25 * PHI**2 * float(carnahan_starling_g0(PHI)) * A * S * gk.CURVE_INTEGRALS[
+        "pressure_hi"]
+    assert lw["window"] == [2.0, pytest.approx(8.0)]
+    assert gk._tail_integral("pressure_hi", 8.0 / S) / gk.CURVE_INTEGRALS["pressure_hi"] == \
+        pytest.approx(0.442, abs=0.005)
+    assert abs(lw["kappa_B"] - truth) < 3 * lw["kappa_B_err"] + 0.05 * truth
+    runs, _ = hga.read_runs(tmp_path)
+    lag, cm, _, _, _ = hga.corrected_curves(runs)
+    data8 = gk.trapezoid_from_zero(cm, 2e-3, lag.size - 1)
+    tail = lw["amplitude"] * lw["timescale"] * gk._tail_integral("pressure", 8.0 / lw["timescale"])
+    assert lw["kappa_B"] == pytest.approx(r["prefactor"] * (data8 + tail), rel=1e-9)
+    other = tmp_path / "short"
+    other.mkdir()
+    _write_runs(other, [1, 2])
+    assert hga.summarise(other)["groups"][0]["checks"]["late_window"] is None
 
 
 def test_template_relaxation_time_and_the_scaled_timescale():
