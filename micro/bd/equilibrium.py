@@ -392,7 +392,12 @@ def analyse_equilibrium(moments: np.ndarray, samples: np.ndarray, sample_dt: flo
                         gk_window_pressure=None, gk_window_shear=None,
                         gk_timescale: float | None = 1.0) -> dict:
     """Pressure, autocorrelations, Green–Kubo, τ_κ and D∞ from recorded per-step moments
-    (steps, 6) and unwrapped position samples (T, N, 3).  Returns EquilibriumResult fields."""
+    (steps, 6) and unwrapped position samples (T, N, 3).  Returns EquilibriumResult fields.
+
+    The pressure correlation is taken about the run's own mean: every lag is low by ≈ 2I/T
+    (T the run length; :func:`micro.analysis.greenkubo.run_mean_shifts` removes it when
+    seeds are pooled, as ``benchmarks/bd_linear_response.py`` does).  The shear stress is
+    correlated about its exact mean 0 and has no such bias."""
     steps = moments.shape[0]
     pres = pressure_from_moments(moments, n, dt)
     stress = stress_from_moments(moments, n, dt)

@@ -103,7 +103,11 @@ def finite_json(d):
 
 def analyse_pressure_series(pres: np.ndarray, phi: float, n: int, dt: float, blocks: int,
                             max_lag_tau: float) -> dict:
-    """Π₀ with block error, C̄ᴾ, Green–Kubo κᴮ and K′∞ from a per-step pressure series."""
+    """Π₀ with block error, C̄ᴾ, Green–Kubo κᴮ and K′∞ from a per-step pressure series.
+
+    C̄ᴾ is taken about the run's own mean, so every lag is low by the variance of that mean,
+    ≈ 2I/T for a run of length T (:func:`micro.analysis.greenkubo.run_mean_shifts`, which
+    removes it when independent runs are pooled); the κᴮ of one run carries that bias."""
     bl = np.array_split(np.arange(pres.size), blocks)
     bm = np.array([pres[b].mean() for b in bl])
     out: dict = {"pressure": float(pres.mean()),
