@@ -298,9 +298,23 @@ def tail_checks(phi: float, runs: list[dict], lag, cm, curves, tails: dict) -> d
         for name, t in tails.items():
             m = pref * triangle_integral(lag, cm, T, (t["amplitude"], t["timescale"],
                                                       t["tail_start"]), t["curve"])
-            h["models"][name] = {"value": m, "sigma": (m - h["value"]) / h["err"]}
+            h["models"][name] = {"value": m, "p": helfand_p_value(h["value"], m, n_runs - 1)}
         out["helfand"] = h
     return out
+
+
+def helfand_p_value(measured: float, model: float, dof: int) -> float | None:
+    """Two-sided probability that R runs whose mean pressures scatter as the model says
+    give a Helfand value this far from it: the sample variance of R Gaussian means is
+    Var·χ²_{R−1}/(R − 1), so with x = (R − 1)·measured/model, p = 2·min(F(x), 1 − F(x))
+    (F the χ² CDF). The symmetric error of :func:`micro.analysis.greenkubo.helfand_integral`
+    understates how far a low variance can fall; this does not. ``None`` for a model ≤ 0."""
+    from scipy.stats import chi2
+
+    if not model > 0 or dof < 1:
+        return None
+    c = float(chi2.cdf(dof * measured / model, dof))
+    return 2.0 * min(c, 1.0 - c)
 
 
 def kappa_b_group(phi: float, runs: list[dict]) -> dict:
@@ -502,7 +516,8 @@ def markdown(s: dict) -> str:
               "where L is beyond the model's tail start τ_b (models that start later than L "
               "are the data there); and Helfand's form T·Var(x̄_r)/2 of the runs' mean "
               "pressures, ∫₀^T(1 − t/T)C̄ (χ² error), against each model's triangle-weighted "
-              "integral. Model − data in σ of the data.", "",
+              "integral. Lags: model − data in σ of the data; Helfand: the two-sided χ² "
+              "probability of the measured value if the model were right.", "",
               "| φ | N | Δτ | runs × τ | τ_b | L | data to L | τ_κ-scaled | A, s fitted | "
               "HI tail | s = 1 |", "|" + "---|" * 11]
     names = ("nohi_tau1", "nohi", "hi", "nohi_s1")
@@ -512,6 +527,8 @@ def markdown(s: dict) -> str:
             return "–"
         if m.get("beyond_tail_start") is False:
             return "(data)"
+        if m.get("p") is not None:
+            return f"{m['value']:.3f} (p = {m['p']:.2g})"
         return f"{m['value']:.3f} ({m['sigma']:+.1f}σ)" if m.get("sigma") is not None \
             else f"{m['value']:.3f}"
 
@@ -615,6 +632,13 @@ def figure(s: dict, folders, path: Path) -> None:
         bx.errorbar([r["phi"] + dx for r in rows], [r["tails"][name]["kappa_B"] for r in rows],
                     [r["tails"][name]["kappa_B_err"] for r in rows], fmt=mk, ms=5,
                     capsize=2, label=f"project, {lab}")
+    late = [r for r in s["groups"] if r["checks"].get("late_window")]
+    if late:
+        bx.errorbar([r["phi"] + 0.006 for r in late],
+                    [r["checks"]["late_window"]["kappa_B"] for r in late],
+                    [r["checks"]["late_window"]["kappa_B_err"] for r in late], fmt="D",
+                    color="k", mfc="w", ms=6, capsize=2,
+                    label="project, tail fitted on τ = 2–8 (80 τ runs)")
     bx.set_yscale("log")
     bx.set_xlabel("φ")
     bx.set_ylabel("κᴮ/η (Green–Kubo, with HI)")

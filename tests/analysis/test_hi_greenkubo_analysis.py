@@ -179,6 +179,14 @@ def test_the_mean_correction_and_the_checks_without_a_tail_model(tmp_path):
     assert h["value"] == pytest.approx(2.25 * PHI**2 * float(carnahan_starling_g0(PHI))
                                        * 0.5 * 20.0 * scale * p.var(ddof=1), rel=1e-12)
     assert h["err"] == pytest.approx(h["value"] * math.sqrt(2 / 3)) and h["dof"] == 3
+    from scipy.stats import chi2
+
+    m = h["models"]["hi"]
+    c = chi2.cdf(3 * h["value"] / m["value"], 3)
+    assert m["p"] == pytest.approx(2 * min(c, 1 - c), rel=1e-12) and 0 <= m["p"] <= 1
+    assert hga.helfand_p_value(1.0, 1.0, 1000) > 0.9  # the model's own value
+    assert hga.helfand_p_value(0.2, 1.0, 20) < 1e-3  # a fifth of it from 21 runs
+    assert hga.helfand_p_value(1.0, 0.0, 3) is None
     # the long group's curves are the template (spread 1e-4): its HI tail is the data
     lbeyond = [li for li in long["checks"]["lag_integrals"]
                if li["models"]["hi"]["beyond_tail_start"]]
