@@ -185,6 +185,16 @@ def scaled_timescale(curve: str, tau_kappa_1: float) -> float:
     return float(min(max(tau_kappa_1 / template_tau_kappa(curve, 1.0), lo), hi))
 
 
+def _prefactor(phi: float) -> float:
+    """(9/4)φ²g₀: κᴮ/η per unit ∫C̄ᴾdτ (g₀ Carnahan–Starling)."""
+    return 2.25 * phi**2 * float(carnahan_starling_g0(phi))
+
+
+def _cbar_scale(phi: float, n: int) -> float:
+    """N/(φg₀): from the pressure's (Π/nkT)² to the scaled C̄ᴾ."""
+    return n / (phi * float(carnahan_starling_g0(phi)))
+
+
 def corrected_curves(runs: list[dict]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
                                                   np.ndarray]:
     """(lag, pooled C̄, per-lag error, per-run curves, per-run shifts) with each run's curve
@@ -192,8 +202,7 @@ def corrected_curves(runs: list[dict]) -> tuple[np.ndarray, np.ndarray, np.ndarr
     (:func:`micro.analysis.greenkubo.run_mean_shifts`: + N(x̄_r − x̄)²/(φg₀) at every lag,
     which removes the −2I/T bias of a run of length T).  One run: no shift (zeros)."""
     lag, _, ce, curves = pooled_curve(runs)
-    phi, n = float(runs[0]["phi"]), int(runs[0]["n"])
-    scale = n / (phi * float(carnahan_starling_g0(phi)))
+    scale = _cbar_scale(float(runs[0]["phi"]), int(runs[0]["n"]))
     if len(runs) > 1:
         shifts = run_mean_shifts([r["pressure"] for r in runs], scale)
     else:
@@ -202,13 +211,17 @@ def corrected_curves(runs: list[dict]) -> tuple[np.ndarray, np.ndarray, np.ndarr
     return lag, curves.mean(axis=0), ce, curves, shifts
 
 
-def _tails(phi: float, lag, cm, ce, curves, n_runs: int, runs: list[dict]) -> tuple[dict, tuple]:
-    """Each tail of :data:`TAILS` on one pooled curve; and the window."""
-    pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
+def _tails(phi: float, lag, cm, ce, curves, n_runs: int, runs: list[dict],
+           names=None) -> tuple[dict, tuple]:
+    """The tails of :data:`TAILS` (those in ``names``; default all) on one pooled curve; and
+    the window."""
+    pref = _prefactor(phi)
     window = choose_window(lag, cm, ce)
     tk_data = tau_kappa(lag, cm)
     out = {}
     for name, curve, fix_s in TAILS:
+        if names is not None and name not in names:
+            continue
         if fix_s == "tau_kappa":
             if tk_data is None:
                 continue
@@ -259,7 +272,7 @@ def tail_checks(phi: float, runs: list[dict], lag, cm, curves, tails: dict) -> d
       headline's time scale — the estimate that leans least on the tail model.
 
     In κᴮ/η units ((9/4)φ²g₀ × the integral)."""
-    pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
+    pref = _prefactor(phi)
     dt = float(lag[1] - lag[0])
     n_runs = len(runs)
     out: dict = {"lag_integrals": [], "helfand": None}
@@ -291,9 +304,8 @@ def tail_checks(phi: float, runs: list[dict], lag, cm, curves, tails: dict) -> d
                               "early_window_amplitude": head["amplitude"]}
     if n_runs > 1:
         T = float(runs[0]["production_tau"])
-        n = int(runs[0]["n"])
-        scale = n / (phi * float(carnahan_starling_g0(phi)))
-        val, err = helfand_integral([r["pressure"] for r in runs], T, scale)
+        val, err = helfand_integral([r["pressure"] for r in runs], T,
+                                    _cbar_scale(phi, int(runs[0]["n"])))
         h = {"T": T, "value": pref * val, "err": pref * err, "dof": n_runs - 1, "models": {}}
         for name, t in tails.items():
             m = pref * triangle_integral(lag, cm, T, (t["amplitude"], t["timescale"],
@@ -322,12 +334,11 @@ def kappa_b_group(phi: float, runs: list[dict]) -> dict:
     group's mean (:func:`corrected_curves`); the uncorrected headline beside it, and the
     tail-model-free checks (:func:`tail_checks`)."""
     lag, cm, ce, curves, shifts = corrected_curves(runs)
-    pref = 2.25 * phi**2 * float(carnahan_starling_g0(phi))
     tails, window = _tails(phi, lag, cm, ce, curves, len(runs), runs)
-    out = {"window": list(window), "prefactor": pref, "tails": tails,
+    out = {"window": list(window), "prefactor": _prefactor(phi), "tails": tails,
            "mean_shift": float(shifts.mean()), "mean_corrected": len(runs) > 1}
-    _, cm_raw, _, raw = pooled_curve(runs)
-    raw_tails, _ = _tails(phi, lag, cm_raw, ce, raw, len(runs), runs)
+    _, cm_raw, _, raw = pooled_curve(runs)  # the headline only, for the comparison
+    raw_tails, _ = _tails(phi, lag, cm_raw, ce, raw, len(runs), runs, names=(HEADLINE_TAIL,))
     if HEADLINE_TAIL in raw_tails:
         out["uncorrected"] = {k: raw_tails[HEADLINE_TAIL][k] for k in ("kappa_B", "kappa_B_err")}
     vals = [t["kappa_B"] for t in tails.values()]
