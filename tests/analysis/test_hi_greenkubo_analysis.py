@@ -27,19 +27,18 @@ def _write_runs(folder: Path, seeds, noise=0.01, steps=20000, phi=PHI, dt=DT, su
                 pressure_spread=1e-4, prefix="gk", lag=LAG):
     """Synthetic runs; their mean pressures scatter by ``pressure_spread`` (small by
     default, so that the mean correction, ~N·spread²/(φg₀), leaves the known integral)."""
-    LAG = lag  # noqa: N806 - the module's grid unless another is given
     rng = np.random.default_rng(7)
-    exact = A * gk.pressure_curve_hi(np.maximum(LAG, 1e-12) / S)
+    exact = A * gk.pressure_curve_hi(np.maximum(lag, 1e-12) / S)
     for seed in seeds:
         # one correlated offset per run (a run's curve is noisy as a whole, not per lag)
-        c = exact * (1 + noise * rng.standard_normal()) + noise * rng.standard_normal(LAG.size)
+        c = exact * (1 + noise * rng.standard_normal()) + noise * rng.standard_normal(lag.size)
         d = {"ok": True, "phi": phi, "n": 125, "dt": dt, "steps": steps, "seed": seed,
              "production_tau": steps * dt, "wall_time_s": 100.0,
              "pressure": 3.97 + pressure_spread * rng.standard_normal(),
              "pressure_err": 0.02,
              "kappa_B": 1.0, "kappa_B_err": 0.3,
-             "lag_tau": LAG.tolist(), "cbar_pressure": c.tolist(),
-             "cbar_pressure_err": np.full(LAG.size, noise).tolist()}
+             "lag_tau": lag.tolist(), "cbar_pressure": c.tolist(),
+             "cbar_pressure_err": np.full(lag.size, noise).tolist()}
         (folder / f"asd_{prefix}_phi{phi:g}_N125_s{seed}{suffix}.json").write_text(json.dumps(d))
 
 
